@@ -1,0 +1,29 @@
+# The LAMMPS styles, built two ways from the same objects:
+#   siloplugin.so  for `plugin load` into a LAMMPS with the PLUGIN package
+#   lmp_silo       LAMMPS with the styles registered at start (Debian's LAMMPS has no PLUGIN)
+include(SiloLAMMPS)
+
+# Pure geometry, no LAMMPS: unit-tested on its own.
+add_library(silo_shapes STATIC shapes.cpp)
+target_include_directories(silo_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+silo_warnings(silo_shapes)
+
+add_library(silo_styles OBJECT fix_obstacle.cpp fix_outflow.cpp fix_freeze_silo.cpp siloplugin.cpp)
+target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+silo_lammps_headers(silo_styles)
+target_link_libraries(silo_styles PUBLIC silo_shapes)
+silo_warnings(silo_styles)
+
+# Symbols of LAMMPS are resolved from the executable that loads the plugin: no liblammps here,
+# so one .so serves any LAMMPS of this version and configuration.
+add_library(siloplugin MODULE $<TARGET_OBJECTS:silo_styles>)
+set_target_properties(siloplugin PROPERTIES PREFIX "" SUFFIX ".so")
+target_link_libraries(siloplugin PRIVATE silo_shapes MPI::MPI_CXX)
+
+add_executable(lmp_silo lmp_silo.cpp $<TARGET_OBJECTS:silo_styles>)
+silo_lammps_headers(lmp_silo)
+target_link_libraries(lmp_silo PRIVATE silo_shapes LAMMPS::lammps)
+silo_warnings(lmp_silo)
+
+install(TARGETS lmp_silo RUNTIME DESTINATION bin)
+install(TARGETS siloplugin LIBRARY DESTINATION lib/silocsd)
