@@ -36,6 +36,7 @@ if(SILO_BUILD_ANALYSIS)
   add_subdirectory(analysis)
 endif()
 if(SILO_BUILD_PLUGIN)
+  include(SiloLAMMPS)    # imported LAMMPS and MPI targets, visible to every directory
   add_subdirectory(lammps-plugin)
 endif()
 if(BUILD_TESTING)

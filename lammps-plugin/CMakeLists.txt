@@ -1,7 +1,7 @@
 # The LAMMPS styles, built two ways from the same objects:
 #   siloplugin.so  for `plugin load` into a LAMMPS with the PLUGIN package
 #   lmp_silo       LAMMPS with the styles registered at start (Debian's LAMMPS has no PLUGIN)
-include(SiloLAMMPS)
+
 
 # Pure geometry, no LAMMPS: unit-tested on its own.
 add_library(silo_shapes STATIC shapes.cpp)

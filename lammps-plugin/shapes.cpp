@@ -269,9 +269,9 @@ Grains polygon(const std::vector<Point> &vertices, const Options &opt) {
   check_options(opt);
   if (vertices.size() < 3) throw GeometryError("a polygon needs at least 3 vertices");
   std::vector<Point> v = vertices;
+  if (!is_simple(v)) throw GeometryError("polygon edges cross each other (it must be simple)");
   double area2 = signed_area2(v);
   if (std::fabs(area2) <= TINY) throw GeometryError("polygon has zero area");
-  if (!is_simple(v)) throw GeometryError("polygon edges cross each other (it must be simple)");
   if (area2 < 0.0) {
     std::reverse(v.begin(), v.end());
     area2 = -area2;

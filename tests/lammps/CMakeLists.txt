@@ -1,0 +1,23 @@
+# LAMMPS-level tests: styles run in-process (as LAMMPS's own unittest does), and lmp_silo /
+# mpirun / plugin load as child processes where LAMMPS must be able to end the process.
+set(SILO_PLUGIN_LMP "" CACHE FILEPATH "lmp with the PLUGIN package, for the plugin load test")
+
+add_library(silo_testlib STATIC silo_test.cpp)
+silo_lammps_headers(silo_testlib)
+target_include_directories(silo_testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(silo_testlib PUBLIC silo_styles LAMMPS::lammps GTest::gtest MPI::MPI_CXX)
+target_compile_definitions(silo_testlib PUBLIC
+  SILO_LMP_SILO="$<TARGET_FILE:lmp_silo>"
+  SILO_PLUGIN_SO="$<TARGET_FILE:siloplugin>"
+  SILO_PLUGIN_LMP="${SILO_PLUGIN_LMP}"
+  SILO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+silo_warnings(silo_testlib)
+
+foreach(t test_obstacle test_outflow)
+  add_executable(${t} ${t}.cpp)
+  silo_lammps_headers(${t})
+  target_link_libraries(${t} PRIVATE silo_testlib)
+  silo_warnings(${t})
+  add_dependencies(${t} lmp_silo siloplugin)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()

@@ -1,0 +1,51 @@
+// Helpers for the LAMMPS-level tests: an in-process LAMMPS with the SiloCSD styles, and child
+// processes for runs that LAMMPS ends itself (errors, mpirun, plugin load).
+#ifndef SILO_TEST_H
+#define SILO_TEST_H
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace silotest {
+
+constexpr double PI = 3.14159265358979323846;
+constexpr double GRAIN_MASS = PI / 6.0;    // unit-diameter, unit-density sphere (mass)
+
+// A LAMMPS instance on MPI_COMM_WORLD, silent, with the SiloCSD styles registered.
+class Lammps {
+ public:
+  Lammps();
+  ~Lammps();
+  Lammps(const Lammps &) = delete;
+  Lammps &operator=(const Lammps &) = delete;
+  void cmd(const std::string &lines);    // one or more input lines
+  double fix_vector(const std::string &fix, int i);    // 0-based element of a global vector
+  double variable(const std::string &name);             // an equal-style variable
+  // per-atom vector of a fix, indexed by atom tag (NaN for tags not present)
+  std::vector<double> fix_peratom_by_tag(const std::string &fix);
+  LAMMPS_NS::LAMMPS *lmp;
+};
+
+// The common start of a 2d silo: box, sphere atoms, soft Hertz grains, neighbour settings.
+std::string silo_header(double xhi = 34.0, double ylo = -20.0, double yhi = 40.0);
+
+struct Result {
+  int status;
+  std::string output;
+};
+// Run a shell command, stdout and stderr together.
+Result run(const std::string &command);
+// Write text to a new file in a fresh temporary directory; return its path.
+std::string write_temp(const std::string &name, const std::string &text);
+// Run lmp_silo on an input script given as text.
+Result run_lmp_silo(const std::string &script, int nprocs = 0);
+// mpirun with the options a root user in a container needs.
+std::string mpirun(int nprocs);
+
+}    // namespace silotest
+
+#endif
