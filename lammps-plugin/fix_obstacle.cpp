@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -81,9 +82,18 @@ FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
   if (narg < 4 + nshape)
     error->all(FLERR, "fix obstacle: shape {} needs {} arguments, got {}", shape, nshape, narg - 4);
 
+  static const std::map<std::string, const char *> usage = {
+      {"circle", "xc ylow width"},   {"ellipse", "xc ylow width height"},
+      {"triangle", "xc ylow width"}, {"itriangle", "xc ylow width"},
+      {"bar", "xc ylow width"},      {"polygon", "N x1 y1 ... xN yN"},
+      {"floor", "ycentre W"}};
   std::vector<double> p;
-  for (int i = 0; i < nshape; i++)
+  for (int i = 0; i < nshape; i++) {
+    if (!utils::is_double(arg[4 + i]))
+      error->all(FLERR, "fix obstacle: shape {} needs {} numbers ({}); argument {} is '{}'", shape,
+                 nshape, usage.at(shape), i + 1, arg[4 + i]);
     p.push_back(utils::numeric(FLERR, arg[4 + i], false, lmp));
+  }
 
   SiloShapes::Options opt;
   double thickness = -1.0, xexit = 0.5 * (domain->boxlo[0] + domain->boxhi[0]);
@@ -229,17 +239,16 @@ void FixObstacle::build() {
       }
     }
   }
-  int noverlap_all = 0;
+  // report the overlap seen by the lowest rank that saw one, on every rank
+  int noverlap_all = 0, reporter = noverlap ? comm->me : comm->nprocs, first = 0;
   MPI_Allreduce(&noverlap, &noverlap_all, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&reporter, &first, 1, MPI_INT, MPI_MIN, world);
   if (noverlap_all > 0) {
-    if (noverlap > 0)
-      error->one(
-          FLERR,
-          "fix obstacle: {} existing atom(s) overlap the {}'s grains (one at x = {}, y = {}); "
-          "define obstacles before filling the silo, or move the shape",
-          noverlap_all, shape, where[0], where[1]);
-    MPI_Barrier(world);
-    error->all(FLERR, "fix obstacle: existing atoms overlap the {}'s grains", shape);
+    MPI_Bcast(where, 2, MPI_DOUBLE, first, world);
+    error->all(FLERR,
+               "fix obstacle: {} existing atom(s) overlap the {}'s grains (one at x = {}, y = {}); "
+               "define obstacles before filling the silo, or move the shape",
+               noverlap_all, shape, where[0], where[1]);
   }
 
   const bigint natoms_before = atom->natoms;

@@ -70,6 +70,15 @@ std::vector<double> Lammps::fix_peratom_by_tag(const std::string &fix)
   return out;
 }
 
+std::string silo_pair()
+{
+  return "pair_style gran/hertz/history 2e5 NULL 158 NULL 0.36 1\n"
+         "pair_coeff * *\n"
+         "neighbor 0.2 bin\n"
+         "neigh_modify delay 0 every 1 check yes\n"
+         "comm_modify vel yes\n";
+}
+
 std::string silo_header(double xhi, double ylo, double yhi)
 {
   char box[200];
@@ -78,14 +87,8 @@ std::string silo_header(double xhi, double ylo, double yhi)
                      "dimension 2\n"
                      "atom_style sphere\n"
                      "atom_modify map hash\n"
-                     "boundary f f p\n"
-                     "comm_modify vel yes\n") +
-      box +
-      "create_box 2 box\n"
-      "pair_style gran/hertz/history 2e5 NULL 158 NULL 0.36 1\n"
-      "pair_coeff * *\n"
-      "neighbor 0.2 bin\n"
-      "neigh_modify delay 0 every 1 check yes\n";
+                     "boundary f f p\n") +
+      box + "create_box 2 box\n" + silo_pair();
 }
 
 Result run(const std::string &command)
@@ -112,8 +115,10 @@ std::string write_temp(const std::string &name, const std::string &text)
 
 std::string mpirun(int nprocs)
 {
-  return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-                     "OMPI_MCA_plm_rsh_agent=/bin/false ") +
+  // a clean environment: this test process is itself an MPI singleton, and mpirun refuses to
+  // start inside one that passes its OMPI_/PMIX_ variables on
+  return std::string("env -i PATH=\"$PATH\" HOME=\"$HOME\" OMPI_ALLOW_RUN_AS_ROOT=1 "
+                     "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_plm_rsh_agent=/bin/false ") +
       SILO_MPIEXEC + " --oversubscribe -np " + std::to_string(nprocs) + " ";
 }
 

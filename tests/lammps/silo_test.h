@@ -32,6 +32,8 @@ class Lammps {
 
 // The common start of a 2d silo: box, sphere atoms, soft Hertz grains, neighbour settings.
 std::string silo_header(double xhi = 34.0, double ylo = -20.0, double yhi = 40.0);
+// The pair style and neighbour settings of silo_header(), which a restart does not keep.
+std::string silo_pair();
 
 struct Result {
   int status;
