@@ -11,15 +11,13 @@ jobs=$(nproc)
 bash "$top/scripts/deps.sh"
 plugin_lmp=$(bash "$top/cmake/lammps-source.sh" plugin)
 
-cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_PLUGIN_LMP="$plugin_lmp"
-cmake --build "$build" -j "$jobs"
+bash "$top/scripts/build.sh" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_PLUGIN_LMP="$plugin_lmp"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
 
 if [[ ${1:-} != --no-sanitize ]]; then
   # MPI and LAMMPS (not instrumented) keep memory to the end on purpose: leaks are not errors here
   export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  cmake -S "$top" -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DSILO_SANITIZE=ON \
+  bash "$top/scripts/build.sh" "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DSILO_SANITIZE=ON \
     -DSILO_BUILD_BENCHMARKS=OFF -DSILO_PLUGIN_LMP=
-  cmake --build "$build-sanitize" -j "$jobs"
   ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs"
 fi
