@@ -1,0 +1,33 @@
+# The analysis library (csd) and its command-line front end (csd_cli, installed as `csd`).
+find_package(GSL REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# The contact formulas alone (GSL only): also linked into the LAMMPS plugin's stability guard.
+add_library(csd_contact STATIC src/stability.cpp src/errors.cpp)
+target_include_directories(csd_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(csd_contact PUBLIC GSL::gsl)
+silo_warnings(csd_contact)
+
+add_library(csd STATIC
+  src/lines.cpp
+  src/avetime.cpp
+  src/dump.cpp
+  src/log.cpp
+  src/series.cpp
+  src/fit.cpp
+  src/window.cpp
+  src/run.cpp
+  src/csdfit.cpp
+  src/table.cpp
+  src/plot.cpp
+  src/convergence.cpp)
+target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json)
+silo_warnings(csd)
+
+add_executable(csd_cli cli/main.cpp)
+set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
+target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11)
+silo_warnings(csd_cli)

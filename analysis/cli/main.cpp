@@ -1,0 +1,592 @@
+// csd: from LAMMPS output (fix ave/time series, dump custom, log.lammps) to Q, dF/dt and C_SD.
+// A thin layer over the csd library: option parsing, reading, printing.
+#include "csd/avetime.h"
+#include "csd/convergence.h"
+#include "csd/csdfit.h"
+#include "csd/dump.h"
+#include "csd/errors.h"
+#include "csd/log.h"
+#include "csd/plot.h"
+#include "csd/run.h"
+#include "csd/stability.h"
+#include "csd/table.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <unistd.h>
+
+namespace {
+
+using nlohmann::json;
+
+// Options shared by `run` and `convergence`: how to read the files and find the window.
+struct InputArgs {
+  std::vector<std::string> files;
+  bool dump = false;
+  csd::SeriesOptions series;
+  csd::WindowOptions window;
+  std::optional<double> tmin, tmax, t0, dt;
+  std::size_t row = 0;
+  bool no_break = false;
+  // dump input
+  double exit_y = 0;
+  std::vector<int> obstacle_types, grain_types;
+  std::vector<long> obstacle_ids;
+  // scene
+  csd::RunMeta meta;
+  bool quiet = false;
+};
+
+void add_input_options(CLI::App *app, InputArgs &a) {
+  app->add_option("files", a.files, "LAMMPS fix ave/time files (or dump files with --dump)")
+      ->required();
+  app->add_flag("--dump", a.dump, "the files are dump custom text files (also .gz)");
+  app->add_option("--time", a.series.time,
+                  "time column, header name or 1-based index (default: v_time, v_t, time or Time; "
+                  "or TimeStep x --dt)");
+  app->add_option("--count", a.series.count, "cumulative discharged-grain column (name or index)")
+      ->capture_default_str();
+  app->add_option("--mass", a.series.mass,
+                  "cumulative discharged-mass column, used instead of --count");
+  app->add_option("--force", a.series.force,
+                  "obstacle force column (name or index), force unit of the input; 'none' for "
+                  "flow rate only")
+      ->capture_default_str();
+  app->add_option("--force-sign", a.series.force_sign,
+                  "load = sign x force column: 0 = automatic (load positive on average), 1, -1")
+      ->capture_default_str();
+  app->add_option("--mass-per-grain", a.series.mass_per_grain,
+                  "grain mass in rho d^3 (pi/6 for d = rho = 1)")
+      ->capture_default_str();
+  app->add_option("--dt", a.dt,
+                  "time per step, when time comes from TimeStep (dump: from its "
+                  "timestep when it has no ITEM: TIME)");
+  app->add_option("--t0", a.t0, "exit-opening time (time unit of the input); default: first row");
+  app->add_option("--tmin", a.tmin, "window start (time unit of the input); default: automatic");
+  app->add_option("--tmax", a.tmax, "window end (time unit of the input); default: automatic");
+  app->add_option("--row", a.row, "vector-mode ave/time files: use this 1-based row");
+  app->add_option("--clog-time", a.window.clog_time,
+                  "no outflow for this long (time unit) ends the window as a clog")
+      ->capture_default_str();
+  app->add_flag("--no-break", a.no_break, "do not end the window where F(t) stops being linear");
+  app->add_option("--exit-y", a.exit_y, "dump: exit plane height (length unit)")
+      ->capture_default_str();
+  app->add_option("--obstacle-type", a.obstacle_types, "dump: atom type(s) of the obstacle");
+  app->add_option("--obstacle-ids", a.obstacle_ids, "dump: atom ids of the obstacle");
+  app->add_option("--grain-type", a.grain_types,
+                  "dump: flowing grain type(s); default: every non-obstacle type");
+  app->add_option("--shape", a.meta.shape,
+                  "obstacle: circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, ellipse2, "
+                  "none")
+      ->capture_default_str();
+  app->add_option("--W", a.meta.W, "exit width (d)");
+  app->add_option("--L", a.meta.L, "exit plane to obstacle bottom (d)");
+  app->add_option("--seed", a.meta.seed, "seed of the run (for the tables)");
+  app->add_flag("-q,--quiet", a.quiet, "no progress lines on stderr");
+}
+
+csd::Progress progress_for(const std::string &path, bool quiet) {
+  if (quiet) return {};
+  return [path](std::uint64_t done, std::uint64_t total) {
+    constexpr std::uint64_t kLarge = std::uint64_t{64} << 20; // report only for long inputs
+    if (total < kLarge) return;
+    std::fprintf(stderr, "\rcsd: reading %s: %3.0f %% of %.0f MB", path.c_str(),
+                 100.0 * static_cast<double>(std::min(done, total)) / static_cast<double>(total),
+                 static_cast<double>(total) / 1e6);
+    if (done >= total) std::fputc('\n', stderr);
+  };
+}
+
+// The table a run is made of: one ave/time file, or all dump files together.
+csd::Table read_table(const InputArgs &a, const std::string &file) {
+  if (a.dump) {
+    csd::DumpSeriesOptions d;
+    d.exit_y = a.exit_y;
+    d.obstacle_types = a.obstacle_types;
+    d.obstacle_ids = a.obstacle_ids;
+    d.grain_types = a.grain_types;
+    d.dt = a.dt;
+    return csd::dump_series(a.files, d, progress_for(file, a.quiet));
+  }
+  const auto f = csd::read_avetime(file, progress_for(file, a.quiet));
+  const csd::Table t = csd::merge_blocks(f);
+  return a.row > 0 ? csd::select_row(t, a.row, file) : t;
+}
+
+csd::Series load_series(InputArgs &a, const std::string &file) {
+  csd::SeriesOptions so = a.series;
+  so.dt = a.dt;
+  so.t0 = a.t0;
+  if (a.dump) {
+    so.time = "time";
+    so.count = "count";
+    so.mass.clear();
+    if (so.force == "f_obs[2]") so.force = "fy";
+  }
+  return csd::make_series(read_table(a, file), so, file);
+}
+
+void finish_window_options(InputArgs &a) {
+  a.window.tmin = a.tmin;
+  a.window.tmax = a.tmax;
+  a.window.detect_break = !a.no_break;
+  csd::check_shape(a.meta.shape);
+}
+
+// Output destination: stdout or -o FILE.
+struct Out {
+  std::string path;
+  std::ofstream file;
+  std::ostream &get() {
+    if (path.empty()) return std::cout;
+    file.open(path);
+    if (!file) throw csd::ToolError("Cannot write " + path + "; check the directory.");
+    return file;
+  }
+};
+
+std::string g(double v, int p = 5) {
+  std::ostringstream o;
+  o << std::setprecision(p) << v;
+  return o.str();
+}
+
+void print_run_text(std::ostream &os, const csd::RunRow &r, const csd::Units &u) {
+  const double tt = u.time();
+  os << r.source << " (" << r.meta.shape << ", W = " << r.meta.W << ", L = " << r.meta.L << ")\n"
+     << "  window     t = " << g(r.tmin * tt) << " .. " << g(r.tmax * tt) << " " << u.time_unit()
+     << ", " << r.n << " points\n"
+     << "             start: " << r.start_reason << "\n             end:   " << r.end_reason << "\n"
+     << "  Q          " << g(r.Q / tt, 6) << " +- " << g(r.Q_err / tt, 2) << " " << u.flow_unit()
+     << "  (naive OLS +- " << g(r.Q_err_ols / tt, 2) << ", r = " << g(r.r_M, 4) << ")\n"
+     << "             " << g(r.Q_mass() * u.mass() / tt, 6) << " +- "
+     << g(r.Q_mass_err() * u.mass() / tt, 2) << " " << u.mass_flow_unit() << "\n";
+  if (r.has_force)
+    os << "  dF/dt      " << g(r.dFdt * u.force() / tt) << " +- "
+       << g(r.dFdt_err * u.force() / tt, 2) << " " << u.force_rate_unit() << "  (naive OLS +- "
+       << g(r.dFdt_err_ols * u.force() / tt, 2) << ", r = " << g(r.r_F, 3)
+       << ", tau = " << g(r.tau_F, 3) << " samples)\n";
+  if (!r.reliable)
+    os << "  warning: the window spans fewer than " << csd::kMinCorrelationTimes
+       << " correlation times; the errors are themselves uncertain: run longer.\n";
+}
+
+int cmd_run(InputArgs &a, bool as_json, bool as_csv, bool as_md, bool si,
+            const std::string &plot_dir, bool no_gnuplot, const std::string &out) {
+  finish_window_options(a);
+  csd::Units u;
+  u.si = si;
+  std::vector<csd::RunRow> rows;
+  // dump input: all files are one series
+  const std::vector<std::string> inputs =
+      a.dump ? std::vector<std::string>{a.files.front()} : a.files;
+  for (const auto &file : inputs) {
+    const csd::Series s = load_series(a, file);
+    const csd::RunResult r = csd::analyse_run(s, a.window, a.meta);
+    rows.push_back(csd::to_row(r));
+    if (!plot_dir.empty()) {
+      csd::PlotOptions po;
+      po.outdir = plot_dir;
+      po.run = !no_gnuplot;
+      std::string stem = file.substr(file.find_last_of('/') + 1);
+      for (char &c : stem)
+        if (c == '.') c = '_';
+      for (const auto &f : csd::plot_series(s, r, stem + "_series", po))
+        if (!a.quiet) std::cerr << "csd: wrote " << f << "\n";
+    }
+  }
+  Out o{out, {}};
+  std::ostream &os = o.get();
+  if (as_json) {
+    if (rows.size() == 1) {
+      os << csd::run_json(rows.front(), u).dump(2) << "\n";
+    } else {
+      json j;
+      j["runs"] = json::array();
+      for (const auto &r : rows)
+        j["runs"].push_back(csd::run_json(r, u));
+      os << j.dump(2) << "\n";
+    }
+  } else if (as_csv) {
+    csd::write_runs_csv(os, rows, u);
+  } else if (as_md) {
+    csd::write_runs_markdown(os, rows, u);
+  } else {
+    for (const auto &r : rows)
+      print_run_text(os, r, u);
+  }
+  return 0;
+}
+
+std::vector<csd::RunRow> read_all_runs(const std::vector<std::string> &files) {
+  std::vector<csd::RunRow> rows;
+  for (const auto &f : files)
+    for (auto &r : csd::read_runs(f))
+      rows.push_back(std::move(r));
+  return rows;
+}
+
+std::string pm(double v, double e) {
+  return g(v, 4) + " +- " + g(e, 2);
+}
+
+int cmd_fit(const std::vector<std::string> &files, double gacc, bool as_json, bool as_csv,
+            bool as_md, const std::string &out) {
+  const auto rows = read_all_runs(files);
+  const auto fits = csd::fit_by_shape(rows, gacc);
+  Out o{out, {}};
+  std::ostream &os = o.get();
+  if (as_json) {
+    os << csd::shapes_json(fits).dump(2) << "\n";
+  } else if (as_csv) {
+    csd::write_shapes_csv(os, fits);
+  } else if (as_md) {
+    csd::write_shapes_markdown(os, fits);
+  } else {
+    for (const auto &f : fits) {
+      os << f.shape << ": C_SD = " << pm(f.origin.slope, f.origin.slope_err) << " from "
+         << f.sources.size() << " runs (chi2/ndof = " << g(f.origin.chi2, 3) << "/" << f.origin.ndof
+         << ", error from the error bars alone +- " << g(f.origin.slope_err_stat, 2) << ")\n";
+      if (f.free)
+        os << "  free-intercept check: slope " << pm(f.free->slope, f.free->slope_err)
+           << ", intercept " << pm(f.free->intercept, f.free->intercept_err) << "\n";
+      for (std::size_t i = 0; i < f.sources.size(); ++i)
+        os << "  " << f.sources[i] << ": residual " << g(f.origin.residuals[i], 3) << ", pull "
+           << g(f.origin.pulls[i], 3) << "\n";
+    }
+  }
+  return 0;
+}
+
+int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::size_t steps,
+                    std::optional<std::size_t> log_run, bool as_json, bool as_csv,
+                    const std::string &plot_dir, bool no_gnuplot, double gacc,
+                    const std::string &out) {
+  finish_window_options(a);
+  if (!logs.empty() && logs.size() != 1 && logs.size() != a.files.size())
+    throw csd::InputError("Give one --log for all files or one per file (" +
+                          std::to_string(a.files.size()) + ").");
+  std::vector<std::vector<csd::SpanPoint>> all;
+  for (std::size_t i = 0; i < a.files.size(); ++i) {
+    const auto &file = a.files[i];
+    const csd::Series s = load_series(a, file);
+    const csd::Window w = csd::find_window(s, a.window);
+    std::optional<double> wpt;
+    if (!logs.empty()) {
+      const auto log = csd::read_log(logs.size() == 1 ? logs[0] : logs[i]);
+      std::optional<double> dt = a.dt;
+      if (!dt && !a.dump) { // time per step from the ave/time file's TimeStep and time columns
+        const csd::Table t = read_table(a, file);
+        const std::size_t cs = t.find_name("TimeStep");
+        std::size_t ct = t.columns.size();
+        for (const char *n : {"v_time", "v_t", "time", "Time"})
+          if (ct == t.columns.size()) ct = t.find_name(n);
+        if (!a.series.time.empty()) ct = t.find(a.series.time, file);
+        if (cs < t.columns.size() && ct < t.columns.size() && t.rows() >= 2 &&
+            t.at(t.rows() - 1, cs) > t.at(0, cs))
+          dt = (t.at(t.rows() - 1, ct) - t.at(0, ct)) / (t.at(t.rows() - 1, cs) - t.at(0, cs));
+      }
+      if (!dt)
+        throw csd::InputError("Cannot tell the time step for the wall-time rate; give --dt.");
+      wpt = csd::wall_per_time(log, *dt, log_run);
+    }
+    all.push_back(csd::convergence(s, w, a.meta, steps, wpt));
+  }
+  // Over several runs of one shape: C_SD at each span fraction.
+  std::vector<json> csd_rows;
+  if (a.files.size() > 1 && a.meta.shape != "none") {
+    for (std::size_t k = 0; k < all.front().size(); ++k) {
+      std::vector<csd::RunRow> rows;
+      for (const auto &pts : all)
+        if (k < pts.size()) rows.push_back(pts[k].run);
+      const auto fits = csd::fit_by_shape(rows, gacc);
+      csd_rows.push_back({{"fraction", double(k + 1) / double(all.front().size())},
+                          {"csd", fits.front().origin.slope},
+                          {"csd_err", fits.front().origin.slope_err}});
+    }
+  }
+  Out o{out, {}};
+  std::ostream &os = o.get();
+  if (as_json) {
+    json j;
+    j["runs"] = json::array();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      json pts = json::array();
+      for (const auto &p : all[i])
+        pts.push_back(
+            {{"span", p.span},
+             {"wall_seconds", std::isnan(p.wall_seconds) ? json(nullptr) : json(p.wall_seconds)},
+             {"Q", p.run.Q},
+             {"Q_err", p.run.Q_err},
+             {"dFdt", p.run.dFdt},
+             {"dFdt_err", p.run.dFdt_err},
+             {"dFdt_err_ols", p.run.dFdt_err_ols},
+             {"n", p.run.n}});
+      j["runs"].push_back({{"source", a.files[i]}, {"points", pts}});
+    }
+    if (!csd_rows.empty()) j["csd"] = csd_rows;
+    os << j.dump(2) << "\n";
+  } else {
+    const char sep = as_csv ? ',' : ' ';
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      os << (as_csv ? "" : "# ") << "source" << sep << "span" << sep << "wall_seconds" << sep << "Q"
+         << sep << "Q_err" << sep << "dFdt" << sep << "dFdt_err" << sep << "dFdt_err_ols" << sep
+         << "rel_err_dFdt\n";
+      for (const auto &p : all[i])
+        os << a.files[i] << sep << g(p.span) << sep << g(p.wall_seconds) << sep << g(p.run.Q) << sep
+           << g(p.run.Q_err, 3) << sep << g(p.run.dFdt) << sep << g(p.run.dFdt_err, 3) << sep
+           << g(p.run.dFdt_err_ols, 3) << sep << g(p.run.dFdt_err / std::fabs(p.run.dFdt), 3)
+           << "\n";
+    }
+    for (const auto &c : csd_rows)
+      os << "C_SD at " << g(c["fraction"].get<double>(), 3)
+         << " of the window: " << pm(c["csd"].get<double>(), c["csd_err"].get<double>()) << "\n";
+  }
+  if (!plot_dir.empty()) {
+    csd::PlotOptions po;
+    po.outdir = plot_dir;
+    po.run = !no_gnuplot;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      for (const auto &f :
+           csd::plot_convergence(all[i], "convergence_" + std::to_string(i + 1), po))
+        if (!a.quiet) std::cerr << "csd: wrote " << f << "\n";
+  }
+  return 0;
+}
+
+int cmd_stability(csd::ContactInput in, const std::string &model, const std::string &partner,
+                  std::optional<double> dt, bool as_json) {
+  if (model == "hooke")
+    in.model = csd::ContactModel::Hooke;
+  else if (model == "hertz")
+    in.model = csd::ContactModel::Hertz;
+  else
+    throw csd::InputError("--model must be hooke or hertz, not '" + model + "'.");
+  if (partner == "grain")
+    in.partner = csd::Partner::Grain;
+  else if (partner == "frozen")
+    in.partner = csd::Partner::FrozenGrain;
+  else if (partner == "wall")
+    in.partner = csd::Partner::Wall;
+  else
+    throw csd::InputError("--partner must be grain, frozen or wall, not '" + partner + "'.");
+  const csd::ContactResult r = csd::contact(in);
+  const std::string verdict = dt ? csd::classify_dt(r, *dt) : "";
+  if (as_json) {
+    json j = {{"model", model},
+              {"partner", partner},
+              {"meff", r.meff},
+              {"reff", r.reff},
+              {"contact_time", r.contact_time},
+              {"contact_time_undamped", r.contact_time_undamped},
+              {"restitution", r.restitution},
+              {"delta_max", r.delta_max},
+              {"dt_max", r.dt_max},
+              {"dt_hard", r.dt_hard},
+              {"warn_divisor", in.warn_divisor},
+              {"fail_divisor", in.fail_divisor}};
+    if (in.model == csd::ContactModel::Hooke) j["omega0"] = r.omega0;
+    if (dt) {
+      j["dt"] = *dt;
+      j["steps_per_contact"] = r.contact_time / *dt;
+      j["verdict"] = verdict;
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << model << " contact, partner " << partner << ": meff = " << g(r.meff)
+              << ", R_eff = " << g(r.reff) << "\n"
+              << "  contact time " << g(r.contact_time) << " (undamped "
+              << g(r.contact_time_undamped) << "), restitution e = " << g(r.restitution, 4)
+              << ", max overlap " << g(r.delta_max, 3) << "\n"
+              << "  dt_max = t_c/" << in.warn_divisor << " = " << g(r.dt_max, 4)
+              << " (recommended), hard limit t_c/" << in.fail_divisor << " = " << g(r.dt_hard, 4)
+              << "\n";
+    if (dt)
+      std::cout << "  dt = " << *dt << ": " << g(r.contact_time / *dt, 3)
+                << " steps per contact -> " << verdict << "\n";
+  }
+  return dt && verdict == "fail" ? 3 : 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  CLI::App app{"csd: LAMMPS silo output -> discharge rate Q, obstacle load rate dF/dt, and the "
+               "dimensionless C_SD of |dF/dt| = g C_SD Q.\n"
+               "Units are those of the input (reduced: d = rho = g = 1, time sqrt(d/g), force "
+               "rho d^3 g, grain mass pi/6). Typical path:\n"
+               "  csd run series.txt --shape circle --W 6 --L 3 --csv > run1.csv\n"
+               "  csd fit run*.csv --markdown     csd plot run*.csv --out figs\n"
+               "See docs/analysis.md."};
+  app.require_subcommand(1);
+
+  InputArgs run_args;
+  bool run_json = false, run_csv = false, run_md = false, run_si = false, run_nognu = false;
+  std::string run_plot, run_out;
+  auto *run = app.add_subcommand(
+      "run", "Q and dF/dt of single runs, with autocorrelation-corrected errors. Q in grains "
+             "(and mass) per time unit, dF/dt in force per time unit (negative while the load "
+             "decreases; F = load minus its value at t0)");
+  add_input_options(run, run_args);
+  run->add_flag("--json", run_json, "JSON output (keys Q, Q_err, dFdt, dFdt_err, tmin, tmax, ...)");
+  run->add_flag("--csv", run_csv, "CSV per-run table (input of csd fit / table / plot)");
+  run->add_flag("--markdown", run_md, "Markdown per-run table");
+  run->add_flag("--si", run_si, "SI units (d = 6.35 mm, rho = 7950 kg/m^3, g = 9.8 m/s^2)");
+  run->add_option("--plot", run_plot, "write M(t)/F(t) figures (paper Fig. 2) into this directory");
+  run->add_flag("--no-gnuplot", run_nognu,
+                "write the plot data and scripts but do not run gnuplot");
+  run->add_option("-o,--output", run_out, "write to this file instead of stdout");
+
+  std::vector<std::string> fit_files;
+  double fit_g = 1.0;
+  bool fit_json = false, fit_csv = false, fit_md = false;
+  std::string fit_out;
+  auto *fit = app.add_subcommand(
+      "fit", "C_SD per shape from per-run results (csd run --csv/--json outputs): through-origin "
+             "fit of |dF/dt| = g C_SD Q with the errors of both, free-intercept check, residuals");
+  fit->add_option("runs", fit_files, "per-run CSV or JSON files")->required();
+  fit->add_option("--g", fit_g, "gravity in the input's units (1 in reduced units)")
+      ->capture_default_str();
+  fit->add_flag("--json", fit_json, "JSON: {shape: {csd, csd_err, ...}}");
+  fit->add_flag("--csv", fit_csv, "CSV per-shape table");
+  fit->add_flag("--markdown", fit_md, "Markdown laid out like the paper's Table I");
+  fit->add_option("-o,--output", fit_out, "write to this file instead of stdout");
+
+  std::vector<std::string> table_files;
+  std::string table_format = "markdown", table_out;
+  bool table_si = false, table_shapes = false;
+  double table_g = 1.0;
+  auto *table = app.add_subcommand(
+      "table", "Per-run table (shape, W, L, Q, dQ, dF/dt, d(dF/dt), r, window) and, with "
+               "--shapes, the per-shape C_SD table (Table I)");
+  table->add_option("runs", table_files, "per-run CSV or JSON files")->required();
+  table->add_option("--format", table_format, "markdown, csv or json")->capture_default_str();
+  table->add_flag("--si", table_si, "SI units for the per-run table");
+  table->add_flag("--shapes", table_shapes, "the per-shape C_SD table instead");
+  table->add_option("--g", table_g, "gravity in the input's units")->capture_default_str();
+  table->add_option("-o,--output", table_out, "write to this file instead of stdout");
+
+  std::vector<std::string> plot_files;
+  std::string plot_dir = ".";
+  double plot_g = 1.0;
+  bool plot_nognu = false;
+  auto *plot = app.add_subcommand(
+      "plot", "Figures from per-run results: Q and |dF/dt| vs L per W with Q_no (Figs. 3, 5), "
+              "|dF/dt| vs Q with C_SD lines (Figs. 4, 6); PNG + SVG via gnuplot");
+  plot->add_option("runs", plot_files, "per-run CSV or JSON files")->required();
+  plot->add_option("--out", plot_dir, "output directory (must exist)")->capture_default_str();
+  plot->add_option("--g", plot_g, "gravity in the input's units")->capture_default_str();
+  plot->add_flag("--no-gnuplot", plot_nognu, "write data and scripts only");
+
+  InputArgs conv_args;
+  std::vector<std::string> conv_logs;
+  std::size_t conv_steps = 10;
+  std::optional<std::size_t> conv_log_run;
+  bool conv_json = false, conv_csv = false, conv_nognu = false;
+  std::string conv_plot, conv_out;
+  double conv_g = 1.0;
+  auto *conv = app.add_subcommand(
+      "convergence", "Error against run time: Q, dF/dt (and C_SD over several files) and their "
+                     "errors as the analysed span grows, with wall time from log.lammps");
+  add_input_options(conv, conv_args);
+  conv->add_option("--log", conv_logs, "log.lammps of the run (one, or one per file)");
+  conv->add_option("--log-run", conv_log_run,
+                   "0-based index of the log's run that is the discharge (default: the last)");
+  conv->add_option("--steps", conv_steps, "number of spans")->capture_default_str();
+  conv->add_flag("--json", conv_json, "JSON output");
+  conv->add_flag("--csv", conv_csv, "CSV output");
+  conv->add_option("--plot", conv_plot, "write the error-vs-span figure into this directory");
+  conv->add_flag("--no-gnuplot", conv_nognu, "write data and scripts only");
+  conv->add_option("--g", conv_g, "gravity in the input's units")->capture_default_str();
+  conv->add_option("-o,--output", conv_out, "write to this file instead of stdout");
+
+  csd::ContactInput st;
+  std::string st_model = "hertz", st_partner = "grain";
+  std::optional<double> st_dt;
+  bool st_json = false;
+  auto *stab = app.add_subcommand(
+      "stability", "Contact duration, restitution and time-step limits of LAMMPS gran/hooke and "
+                   "gran/hertz/history contacts, without running LAMMPS (input's units). Exit "
+                   "status 3 when --dt exceeds the hard limit");
+  stab->add_option("--model", st_model, "hooke or hertz")->capture_default_str();
+  stab->add_option("--kn", st.kn, "normal stiffness kn")->required();
+  stab->add_option("--gamma-n", st.gamma_n, "normal damping gamma_n (1/time)")->required();
+  stab->add_option("--dt", st_dt, "time step to check");
+  stab->add_option("--v", st.v, "normal impact speed (Hertz; sqrt(g d) in reduced units)")
+      ->capture_default_str();
+  stab->add_option("--mass", st.mass, "grain mass (pi/6)")->capture_default_str();
+  stab->add_option("--radius", st.radius, "grain radius (1/2)")->capture_default_str();
+  stab->add_option("--partner", st_partner, "grain, frozen (frozen grain) or wall")
+      ->capture_default_str();
+  stab->add_option("--warn-divisor", st.warn_divisor, "dt_max = t_c / this")->capture_default_str();
+  stab->add_option("--fail-divisor", st.fail_divisor, "hard limit = t_c / this")
+      ->capture_default_str();
+  stab->add_flag("--json", st_json, "JSON output (contact_time, dt_max, ...)");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run)
+      return cmd_run(run_args, run_json, run_csv, run_md, run_si, run_plot, run_nognu, run_out);
+    if (*fit) return cmd_fit(fit_files, fit_g, fit_json, fit_csv, fit_md, fit_out);
+    if (*table) {
+      const auto rows = read_all_runs(table_files);
+      Out o{table_out, {}};
+      std::ostream &os = o.get();
+      csd::Units u;
+      u.si = table_si;
+      if (table_format != "markdown" && table_format != "csv" && table_format != "json")
+        throw csd::InputError("--format must be markdown, csv or json.");
+      if (table_shapes) {
+        const auto fits = csd::fit_by_shape(rows, table_g);
+        if (table_format == "csv")
+          csd::write_shapes_csv(os, fits);
+        else if (table_format == "json")
+          os << csd::shapes_json(fits).dump(2) << "\n";
+        else
+          csd::write_shapes_markdown(os, fits);
+      } else if (table_format == "csv") {
+        csd::write_runs_csv(os, rows, u);
+      } else if (table_format == "json") {
+        json j;
+        j["runs"] = json::array();
+        for (const auto &r : rows)
+          j["runs"].push_back(csd::run_json(r, u));
+        os << j.dump(2) << "\n";
+      } else {
+        csd::write_runs_markdown(os, rows, u);
+      }
+      return 0;
+    }
+    if (*plot) {
+      const auto rows = read_all_runs(plot_files);
+      csd::PlotOptions po;
+      po.outdir = plot_dir;
+      po.run = !plot_nognu;
+      std::vector<std::string> files = csd::plot_vs_L(rows, "q_dfdt_vs_L", po);
+      for (auto &f : csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g), plot_g, "dfdt_vs_Q", po))
+        files.push_back(f);
+      for (const auto &f : files)
+        std::cout << f << "\n";
+      return 0;
+    }
+    if (*conv)
+      return cmd_convergence(conv_args, conv_logs, conv_steps, conv_log_run, conv_json, conv_csv,
+                             conv_plot, conv_nognu, conv_g, conv_out);
+    if (*stab) return cmd_stability(st, st_model, st_partner, st_dt, st_json);
+  } catch (const csd::InputError &e) {
+    std::cerr << "csd: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception &e) {
+    std::cerr << "csd: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

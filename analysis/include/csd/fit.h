@@ -1,0 +1,58 @@
+// Straight-line least squares y = a + b t (GSL) with a slope error that is honest for
+// autocorrelated residuals.
+//
+// Why this estimator: the OLS slope is b = sum_i w_i y_i with w_i = (t_i - tbar)/Sxx, so its
+// variance is sum_ij w_i w_j Cov(e_i, e_j). We estimate that sum directly from the residuals
+// (a heteroscedasticity-and-autocorrelation-consistent, "HAC", estimator): the lag-k
+// autocovariances of z_i = (t_i - tbar) e_i summed up to a window M chosen by Sokal's
+// self-consistent rule (M >= 5 tau_int of the residuals). It is the slope's analogue of block
+// averaging (which sums the same covariances within blocks) but needs no block length by hand
+// and wastes no data at block edges. Residuals come from a fit that absorbed two parameters, so
+// each summed lag covariance is biased low; dividing by (1 - 2(2M+1)/N) removes that bias to
+// first order. The reported error is never below the naive OLS error. Tested: for AR(1) noise
+// with phi = 0.9 ... 0.99 its 1-sigma interval covers the true slope in ~68 % of the seeds
+// (tests/unit/analysis/test_fit.cpp), while the naive error covers 5-20 %.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace csd {
+
+struct LineFit {
+  std::size_t n = 0;
+  double intercept = 0;     // a, unit of y
+  double slope = 0;         // b, unit of y per unit of t
+  double slope_err = 0;     // autocorrelation-corrected standard error of b (see above)
+  double slope_err_ols = 0; // naive OLS standard error of b (assumes independent residuals)
+  double intercept_err_ols = 0;
+  double r = 0;            // Pearson correlation coefficient of (t, y), as in the paper
+  double tau_int = 1;      // integrated autocorrelation time of the residuals, in samples
+  std::size_t window = 0;  // HAC window M, in samples
+  double residual_rms = 0; // unit of y
+  bool reliable = true;    // false when N < kMinCorrelationTimes * tau_int
+};
+
+// Fewer independent stretches than this and the error estimate itself is unreliable.
+constexpr double kMinCorrelationTimes = 20;
+
+// Fits y[begin, end) against t[begin, end). Throws AnalysisError for fewer than 3 points or
+// a constant t.
+LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                 std::size_t end);
+inline LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y) {
+  return fit_line(t, y, 0, t.size());
+}
+
+// Normalised autocorrelation rho(k), k = 0..n-1, of x minus its mean (FFT, O(n log n)).
+std::vector<double> autocorrelation(const std::vector<double> &x);
+
+// Sokal's integrated autocorrelation time tau = 1 + 2 sum_{k=1}^{M} rho(k), with the window M
+// the smallest lag with M >= c tau. Returns tau (>= 1) and M.
+struct AutocorrTime {
+  double tau = 1;
+  std::size_t window = 0;
+};
+AutocorrTime integrated_autocorr_time(const std::vector<double> &rho, double c = 5.0);
+
+} // namespace csd

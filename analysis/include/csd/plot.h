@@ -1,0 +1,36 @@
+// Figures with gnuplot: for each figure we write its data (.dat) and script (.gp) beside the
+// images, then run gnuplot for a PNG and an SVG, so the figure can be restyled and redrawn
+// without rerunning the analysis.
+#pragma once
+
+#include "csd/convergence.h"
+#include "csd/csdfit.h"
+#include "csd/run.h"
+
+#include <string>
+#include <vector>
+
+namespace csd {
+
+struct PlotOptions {
+  std::string outdir = ".";
+  std::string gnuplot = "gnuplot";
+  bool run = true; // false: write .dat and .gp only
+};
+
+// Paper Fig. 2: M(t) and F(t) of one run with the fitted lines over the window.
+std::vector<std::string> plot_series(const Series &s, const RunResult &r, const std::string &stem,
+                                     const PlotOptions &opt);
+// Paper Figs. 3 and 5: Q and |dF/dt| against L for each W, one figure per shape, with the
+// no-obstacle Q (runs of shape "none" at that W) as horizontal lines.
+std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::string &stem,
+                                   const PlotOptions &opt);
+// Paper Figs. 4 and 6: |dF/dt| against Q (mass per time) with the fitted C_SD lines.
+std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
+                                  const std::vector<ShapeFit> &fits, double g,
+                                  const std::string &stem, const PlotOptions &opt);
+// Relative errors of Q and dF/dt against analysed span (and wall time when known).
+std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
+                                          const std::string &stem, const PlotOptions &opt);
+
+} // namespace csd

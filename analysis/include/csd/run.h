@@ -1,0 +1,64 @@
+// One discharge: Q and dF/dt with their errors over the steady window. Q is the slope of the
+// grain count (grains per time unit) and of M(t) (mass per time unit); dF/dt is the slope of the
+// load difference F(t) (force per time unit, negative while the load decreases, see series.h).
+#pragma once
+
+#include "csd/fit.h"
+#include "csd/series.h"
+#include "csd/window.h"
+
+#include <string>
+
+namespace csd {
+
+// Scene parameters of a run, as given on the command line (or read back from a table).
+struct RunMeta {
+  std::string shape =
+      "none";   // circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, ellipse2, none
+  double W = 0; // exit width, d
+  double L = 0; // exit plane to the obstacle's lowest point, d
+  long seed = 0;
+};
+
+struct RunResult {
+  std::string source;
+  RunMeta meta;
+  Window window;
+  double mass_per_grain = kGrainMass; // rho d^3
+  LineFit flow;                       // grains vs t: slope = Q in grains per time unit
+  LineFit force; // F vs t: slope = dF/dt in force per time unit (n = 0 without a force column)
+  bool has_force = true;
+  double Q() const { return flow.slope; }
+  double Q_err() const { return flow.slope_err; }
+  double Q_mass() const { return flow.slope * mass_per_grain; } // rho d^3 per time unit
+  double Q_mass_err() const { return flow.slope_err * mass_per_grain; }
+};
+
+// A run reduced to the numbers the tables and the C_SD fit need; what `csd run` writes and
+// `csd fit` reads back (CSV or JSON). Units as in RunResult.
+struct RunRow {
+  std::string source;
+  RunMeta meta;
+  double tmin = 0, tmax = 0; // time unit of the input
+  std::size_t n = 0;
+  double mass_per_grain = kGrainMass;
+  double Q = 0, Q_err = 0, Q_err_ols = 0, r_M = 0;          // grains per time unit
+  double dFdt = 0, dFdt_err = 0, dFdt_err_ols = 0, r_F = 0; // force per time unit
+  double tau_F = 1;                                         // samples
+  bool has_force = true, reliable = true, clogged = false;
+  std::string start_reason, end_reason;
+  double Q_mass() const { return Q * mass_per_grain; }
+  double Q_mass_err() const { return Q_err * mass_per_grain; }
+};
+
+RunRow to_row(const RunResult &r);
+
+// Names accepted for RunMeta::shape; throws InputError for anything else.
+void check_shape(const std::string &shape);
+
+RunResult analyse_run(const Series &s, const WindowOptions &wopt, const RunMeta &meta);
+
+// Fits over [window.begin, window.end) only (used by convergence to grow the span).
+RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta);
+
+} // namespace csd

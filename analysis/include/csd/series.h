@@ -1,0 +1,50 @@
+// From a table of LAMMPS output to the two series the paper fits: the discharged mass
+// M(t) and the obstacle load difference F(t) = f(t) - f(t0).
+//
+// Sign convention. The obstacle force column holds the force the grains exert on the obstacle,
+// e.g. Fy < 0 when the obstacle carries the pile's weight. The load is f(t) = s * column(t) with
+// s = -1 or +1 chosen so that the load is positive on average (s = -1 for such an Fy), or forced
+// with force_sign. F(t) = f(t) - f(t0) then decreases during the discharge, so dF/dt < 0, and the
+// paper's |dF/dt| is the magnitude of the fitted slope. Because s is a constant, the slope is the
+// exact negative of the slope of the raw column when s = -1: no information is lost.
+#pragma once
+
+#include "csd/lines.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace csd {
+
+// Grain mass in reduced units (d = 1, rho = 1): pi/6.
+constexpr double kGrainMass = 0.5235987755982988;
+
+struct Series {
+  std::string source;
+  std::vector<double> t;          // time, unit of the input (sqrt(d/g) in reduced units)
+  std::vector<double> grains;     // grains discharged since t0
+  std::vector<double> M;          // discharged mass since t0 = grains * mass per grain (rho d^3)
+  std::vector<double> F;          // load difference f(t) - f(t0), force unit (rho d^3 g)
+  std::vector<std::size_t> lines; // source line of every point
+  double mass_per_grain = kGrainMass;
+  int force_sign = -1; // s above
+  bool has_force = true;
+};
+
+struct SeriesOptions {
+  std::string time; // column name or 1-based index; empty = auto (v_time, v_t, time, Time)
+  std::string count = "f_out[1]"; // cumulative grains counted
+  std::string mass;               // cumulative mass column; when set, used instead of count * mass
+  std::string force = "f_obs[2]"; // obstacle force component; "none" for flow rate only
+  std::optional<double> dt;       // time per TimeStep when there is no time column
+  double mass_per_grain = kGrainMass;
+  std::optional<double> t0; // exit opening; default: the first row
+  int force_sign = 0;       // 0 = automatic (see above), else +1 or -1
+};
+
+// Checks every time is later than the one before (a repeated time, as at the junction of two
+// appended runs, drops the later row) and that there are points after t0.
+Series make_series(const Table &table, const SeriesOptions &opt, const std::string &path);
+
+} // namespace csd

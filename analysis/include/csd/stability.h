@@ -1,0 +1,70 @@
+// Contact duration, restitution and time-step limits of LAMMPS's granular normal contacts, so a
+// time step can be checked before running. Dependency-light on purpose (GSL only): the LAMMPS
+// plugin's stability guard uses the same formulas.
+//
+// Units: those of the LAMMPS input (reduced: d = 1, rho = 1, g = 1; time in sqrt(d/g)).
+//
+// Hooke (pair gran/hooke[/history]): F = kn delta - meff gamma_n v_n, so
+//   omega0 = sqrt(kn / meff), t_c = pi / sqrt(omega0^2 - (gamma_n/2)^2), e = exp(-gamma_n t_c/2).
+// Hertz (pair gran/hertz/history): F = sqrt(R_eff delta) (kn delta - meff gamma_n v_n). Undamped,
+//   F = K delta^(3/2) with K = kn sqrt(R_eff); energy conservation gives
+//   delta_max = (5 meff v^2 / (4 K))^(2/5) and
+//   t_c = 2 (delta_max / v) int_0^1 dx / sqrt(1 - x^(5/2))
+//       = 2 * 1.4716376 * (5/4)^(2/5) * (meff^2 / (K^2 v))^(1/5) = 3.2180655 (meff^2/(K^2
+//       v))^(1/5).
+//   (The often-quoted 2.94 is 2 * 1.4716 alone, i.e. the prefactor of (delta_max / v); the 2.87 of
+//   textbooks goes with K = (4/3) E* sqrt(R).) The damped contact (t_c and e) has no closed form:
+//   we integrate meff delta'' = -F(delta, delta') with GSL's odeiv2 from delta = 0, delta' = v
+//   until delta < 0 again.
+// Pair partners: two equal grains give meff = m/2, R_eff = R/2; a frozen grain (fix freeze or
+// an obstacle atom that is not integrated) meff = m, R_eff = R/2; a flat wall meff = m, R_eff = R.
+#pragma once
+
+#include <string>
+
+namespace csd {
+
+enum class ContactModel { Hooke, Hertz };
+enum class Partner { Grain, FrozenGrain, Wall };
+
+// dt_max = t_c / kDtWarnDivisor is the bound we recommend (and warn above): ~50 steps per
+// contact keep the velocity-Verlet energy error of a collision below ~0.1 %. Above
+// t_c / kDtFailDivisor (fewer than 10 steps per contact) collisions are not resolved and grains
+// may pass through each other: the guard refuses to run.
+constexpr double kDtWarnDivisor = 50;
+constexpr double kDtFailDivisor = 10;
+
+struct ContactInput {
+  ContactModel model = ContactModel::Hertz;
+  double kn = 2e5;    // normal stiffness (force/length for Hooke, force/length^2 for Hertz)
+  double gamma_n = 0; // normal damping (1/time)
+  double mass = 0.5235987755982988; // grain mass (pi/6 rho d^3)
+  double radius = 0.5;              // grain radius (d/2)
+  Partner partner = Partner::Grain;
+  double v = 1.0; // normal impact speed (Hertz only; sqrt(g d) in reduced units)
+  double warn_divisor = kDtWarnDivisor;
+  double fail_divisor = kDtFailDivisor;
+};
+
+struct ContactResult {
+  double meff = 0, reff = 0;
+  double omega0 = 0;       // Hooke: sqrt(kn/meff), 1/time; Hertz: 0
+  double contact_time = 0; // damped contact duration (time)
+  double contact_time_undamped = 0;
+  double restitution = 1; // e = rebound speed / impact speed
+  double delta_max = 0;   // largest overlap (length), undamped
+  double dt_max = 0;      // contact_time / warn_divisor: recommended largest time step
+  double dt_hard = 0;     // contact_time / fail_divisor: beyond this, refuse
+};
+
+// Throws InputError for non-positive kn, mass, radius or v, negative damping, or an overdamped
+// Hooke contact (no rebound: (gamma_n/2)^2 >= kn/meff).
+ContactResult contact(const ContactInput &in);
+
+// Classifies a time step: "ok", "warn" (dt > dt_max) or "fail" (dt > dt_hard).
+std::string classify_dt(const ContactResult &r, double dt);
+
+// The Hertz prefactor 2 int_0^1 dx/sqrt(1 - x^(5/2)) (5/4)^(2/5) = 3.2180655.
+double hertz_contact_prefactor();
+
+} // namespace csd

@@ -1,0 +1,50 @@
+// Tables of per-run results and per-shape C_SD: CSV, JSON and Markdown (the per-shape Markdown
+// is laid out like Table I of the paper, with the paper's values beside ours), in reduced units
+// or converted to SI.
+#pragma once
+
+#include "csd/csdfit.h"
+#include "csd/run.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace csd {
+
+// Reduced units (d = rho = g = 1) and their SI values; the defaults are the paper's
+// (d = 6.35 mm, rho = 7950 kg/m^3, g = 9.8 m/s^2).
+struct Units {
+  bool si = false;
+  double d = 6.35e-3; // m
+  double rho = 7950;  // kg/m^3
+  double g = 9.8;     // m/s^2
+  // Factors that turn a reduced-unit value into SI (1 when si is false).
+  double time() const;           // sqrt(d/g), s
+  double mass() const;           // rho d^3, kg
+  double force() const;          // rho d^3 g, N
+  double length() const;         // d, m
+  std::string time_unit() const; // "s" or "sqrt(d/g)"
+  std::string flow_unit() const; // Q in grains: "grains/s" or "grains/sqrt(d/g)"
+  std::string mass_flow_unit() const;
+  std::string force_rate_unit() const;
+};
+
+nlohmann::json run_json(const RunRow &r, const Units &u);
+void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Units &u);
+void write_runs_markdown(std::ostream &os, const std::vector<RunRow> &rows, const Units &u);
+
+// Reads what write_runs_csv (reduced units) or `csd run --json` wrote; several files may be
+// given to the caller, who concatenates. Throws ParseError naming the file and line.
+std::vector<RunRow> read_runs(const std::string &path);
+
+nlohmann::json shapes_json(const std::vector<ShapeFit> &fits);
+void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits);
+void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits);
+
+// Human name of a shape as in the paper's Table I ("Inverted triangle", "Bar (short 6d width)").
+std::string shape_label(const std::string &shape);
+
+} // namespace csd

@@ -1,0 +1,185 @@
+#include "csd/avetime.h"
+
+#include "csd/errors.h"
+
+#include <algorithm>
+
+namespace csd {
+
+namespace {
+
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::vector<std::string> tokens(std::string_view s) {
+  std::vector<std::string_view> v(256);
+  std::size_t n = split_blanks(s, v.data(), v.size());
+  if (n > v.size()) {
+    v.resize(n);
+    n = split_blanks(s, v.data(), v.size());
+  }
+  return {v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n)};
+}
+
+struct Comment {
+  std::string text;
+  std::size_t line;
+};
+
+// Turns the comment lines seen before a block's first data line into its header.
+AveTimeBlock start_block(const std::vector<Comment> &comments, const std::string &path,
+                         std::size_t data_line) {
+  AveTimeBlock b;
+  if (comments.empty())
+    throw ParseError(path, data_line,
+                     "data before any '# TimeStep ...' header line; this is not a fix ave/time "
+                     "file, or its header was cut off: restore the header lines.");
+  for (const auto &c : comments)
+    if (c.text.rfind("Time-averaged data", 0) == 0) b.title = c.text;
+  // Vector mode has "TimeStep Number-of-rows" followed by the row header.
+  for (std::size_t i = 0; i + 1 < comments.size(); ++i) {
+    const auto t = tokens(comments[i].text);
+    if (t.size() == 2 && t[1] == "Number-of-rows") {
+      b.mode = AveTimeMode::Vector;
+      b.header_line = comments[i + 1].line;
+      b.table.columns.push_back(t[0]);
+      for (auto &name : tokens(comments[i + 1].text))
+        b.table.columns.push_back(name);
+      return b;
+    }
+  }
+  b.header_line = comments.back().line;
+  b.table.columns = tokens(comments.back().text);
+  if (b.table.columns.empty())
+    throw ParseError(path, b.header_line, "the header line names no columns; restore it.");
+  return b;
+}
+
+[[noreturn]] void wrong_count(const std::string &path, std::size_t line, std::size_t got,
+                              std::size_t want, std::size_t header_line) {
+  throw ParseError(path, line,
+                   "the line has " + std::to_string(got) + " numbers but the header at line " +
+                       std::to_string(header_line) + " names " + std::to_string(want) +
+                       " columns; the line is truncated (an interrupted run?) or corrupt: delete "
+                       "it and the lines after it, or rerun.");
+}
+
+} // namespace
+
+AveTimeFile read_avetime(const std::string &path, Progress progress) {
+  AveTimeFile file;
+  file.path = path;
+  LineReader in(path, std::move(progress));
+  std::string_view line;
+  std::vector<Comment> comments;
+  std::vector<double> nums;
+  AveTimeBlock *cur = nullptr;
+  std::size_t rows_left = 0; // vector mode: rows still expected for the current step
+  double step = 0;
+  while (in.next(line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos) continue;
+    if (line[first] == '#') {
+      if (rows_left > 0)
+        throw ParseError(path, in.line_number(),
+                         "a header line where " + std::to_string(rows_left) +
+                             " more vector rows were expected; the previous block is "
+                             "truncated: delete its last step or rerun.");
+      if (cur) { // a header after data: a new block begins
+        cur = nullptr;
+        comments.clear();
+      }
+      comments.push_back({trim(line.substr(first + 1)), in.line_number()});
+      continue;
+    }
+    if (!cur) {
+      file.blocks.push_back(start_block(comments, path, in.line_number()));
+      cur = &file.blocks.back();
+      comments.clear();
+    }
+    parse_numbers(line, nums, path, in.line_number());
+    Table &t = cur->table;
+    const std::size_t nc = t.columns.size();
+    if (cur->mode == AveTimeMode::Scalar) {
+      if (nums.size() != nc) wrong_count(path, in.line_number(), nums.size(), nc, cur->header_line);
+      t.values.insert(t.values.end(), nums.begin(), nums.end());
+      t.lines.push_back(in.line_number());
+    } else if (rows_left == 0) {
+      if (nums.size() != 2 || nums[1] < 1 ||
+          nums[1] != static_cast<double>(static_cast<std::size_t>(nums[1])))
+        throw ParseError(path, in.line_number(),
+                         "expected a vector-mode step line 'TimeStep Number-of-rows' (two "
+                         "numbers, the second a positive integer); the file is corrupt here.");
+      step = nums[0];
+      rows_left = static_cast<std::size_t>(nums[1]);
+    } else {
+      if (nums.size() != nc - 1)
+        wrong_count(path, in.line_number(), nums.size(), nc - 1, cur->header_line);
+      t.values.push_back(step);
+      t.values.insert(t.values.end(), nums.begin(), nums.end());
+      t.lines.push_back(in.line_number());
+      --rows_left;
+    }
+  }
+  if (rows_left > 0)
+    throw ParseError(path, in.line_number(),
+                     "the file ends " + std::to_string(rows_left) +
+                         " rows short of the last vector-mode step; the run was interrupted: "
+                         "delete that step or rerun.");
+  if (file.blocks.empty())
+    throw ParseError(path, 0,
+                     "no data lines; the run wrote nothing yet or this is not a fix "
+                     "ave/time file.");
+  return file;
+}
+
+Table merge_blocks(const AveTimeFile &file) {
+  Table out = file.blocks.front().table;
+  for (std::size_t b = 1; b < file.blocks.size(); ++b) {
+    const Table &t = file.blocks[b].table;
+    if (t.columns != out.columns)
+      throw ParseError(file.path, file.blocks[b].header_line,
+                       "this block's columns differ from those of the first block (line " +
+                           std::to_string(file.blocks.front().header_line) +
+                           "); keep one kind of output per file or split the file.");
+    // A redefined fix writes the step the previous run ended with once more: drop the repeat.
+    std::size_t skip = 0;
+    const std::size_t nc = out.columns.size();
+    const double last_step = out.at(out.rows() - 1, 0);
+    while (skip < t.rows() && t.at(skip, 0) == last_step)
+      ++skip;
+    out.values.insert(out.values.end(), t.values.begin() + static_cast<std::ptrdiff_t>(skip * nc),
+                      t.values.end());
+    out.lines.insert(out.lines.end(), t.lines.begin() + static_cast<std::ptrdiff_t>(skip),
+                     t.lines.end());
+  }
+  return out;
+}
+
+Table select_row(const Table &t, std::size_t row, const std::string &path) {
+  const std::size_t rc = t.find_name("Row");
+  if (rc == t.columns.size())
+    throw ParseError(path, 0,
+                     "--row applies to vector-mode files only; this file has no 'Row' "
+                     "column: drop --row.");
+  Table out;
+  out.columns = t.columns;
+  const std::size_t nc = t.columns.size();
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (t.at(r, rc) == static_cast<double>(row)) {
+      out.values.insert(out.values.end(), t.values.begin() + static_cast<std::ptrdiff_t>(r * nc),
+                        t.values.begin() + static_cast<std::ptrdiff_t>((r + 1) * nc));
+      out.lines.push_back(t.lines[r]);
+    }
+  if (out.rows() == 0)
+    throw ParseError(path, 0,
+                     "no vector row number " + std::to_string(row) +
+                         " in the file; choose an existing --row.");
+  return out;
+}
+
+} // namespace csd

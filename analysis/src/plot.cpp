@@ -1,0 +1,204 @@
+#include "csd/plot.h"
+
+#include "csd/errors.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+extern char **environ;
+
+namespace csd {
+
+namespace {
+
+std::string join(const std::string &dir, const std::string &file) {
+  return dir.empty() || dir == "." ? file : dir + "/" + file;
+}
+
+std::ofstream open_out(const std::string &path) {
+  std::ofstream o(path);
+  if (!o) throw ToolError("Cannot write " + path + "; check that the output directory exists.");
+  o << std::setprecision(10);
+  return o;
+}
+
+// Writes the script with a PNG and an SVG output of the same plot commands, runs gnuplot.
+std::vector<std::string> finish(const std::string &stem, const std::string &body,
+                                const std::string &size, const PlotOptions &opt) {
+  const std::string gp = join(opt.outdir, stem + ".gp");
+  {
+    auto o = open_out(gp);
+    o << "# Written by csd; rerun with: gnuplot " << stem << ".gp (in " << opt.outdir << ")\n"
+      << "set terminal pngcairo size " << size << " enhanced font ',10'\n"
+      << "set output '" << stem << ".png'\n"
+      << body << "\nset terminal svg size " << size << " enhanced\n"
+      << "set output '" << stem << ".svg'\n"
+      << body << "\n";
+  }
+  std::vector<std::string> files = {gp};
+  if (!opt.run) return files;
+  // gnuplot resolves the data and output names relative to its working directory.
+  const std::string cmd = "cd '" + opt.outdir + "' && exec '" + opt.gnuplot + "' '" + stem + ".gp'";
+  const char *argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char *const *>(argv), environ) != 0)
+    throw ToolError("Cannot start a shell to run gnuplot.");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw ToolError("gnuplot failed on " + gp + " (exit status " +
+                    std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                    "); install gnuplot (Debian: gnuplot-nox), or pass --no-gnuplot to write the "
+                    "scripts only.");
+  files.push_back(join(opt.outdir, stem + ".png"));
+  files.push_back(join(opt.outdir, stem + ".svg"));
+  return files;
+}
+
+} // namespace
+
+std::vector<std::string> plot_series(const Series &s, const RunResult &r, const std::string &stem,
+                                     const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  {
+    auto o = open_out(join(opt.outdir, dat));
+    o << "# t M F  (reduced units: time sqrt(d/g), mass rho d^3, force rho d^3 g)\n";
+    for (std::size_t i = 0; i < s.t.size(); ++i)
+      o << s.t[i] << " " << s.M[i] << " " << s.F[i] << "\n";
+  }
+  const double m = r.mass_per_grain;
+  std::ostringstream b;
+  b << std::setprecision(10) << "set multiplot layout 2,1\nset xlabel 't'\nset grid\n"
+    << "set ylabel 'M'\nset arrow from " << r.window.tmin << ", graph 0 to " << r.window.tmin
+    << ", graph 1 nohead dt 2\nset arrow from " << r.window.tmax << ", graph 0 to " << r.window.tmax
+    << ", graph 1 nohead dt 2\n"
+    << "plot '" << dat << "' u 1:2 w l t 'M(t)', [" << r.window.tmin << ":" << r.window.tmax << "] "
+    << r.flow.intercept * m << "+" << r.flow.slope * m << "*x lw 2 t sprintf('Q = %.4g', "
+    << r.flow.slope * m << ")\n";
+  if (r.has_force)
+    b << "set ylabel 'F'\nplot '" << dat << "' u 1:3 w l t 'F(t)', [" << r.window.tmin << ":"
+      << r.window.tmax << "] " << r.force.intercept << "+(" << r.force.slope
+      << ")*x lw 2 t sprintf('dF/dt = %.4g +- %.2g', " << r.force.slope << ", " << r.force.slope_err
+      << ")\n";
+  b << "unset multiplot";
+  return finish(stem, b.str(), "800,800", opt);
+}
+
+std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::string &stem,
+                                   const PlotOptions &opt) {
+  std::map<double, std::vector<double>> qno; // W -> Q of runs without obstacle
+  std::map<std::string, std::map<double, std::vector<const RunRow *>>> by; // shape -> W -> runs
+  for (const auto &r : runs) {
+    if (r.meta.shape == "none")
+      qno[r.meta.W].push_back(r.Q_mass());
+    else
+      by[r.meta.shape][r.meta.W].push_back(&r);
+  }
+  std::vector<std::string> files;
+  for (const auto &[shape, ws] : by) {
+    const std::string s = stem + "_" + shape;
+    const std::string dat = s + ".dat";
+    std::ostringstream b;
+    {
+      auto o = open_out(join(opt.outdir, dat));
+      o << "# L Q Q_err |dF/dt| dFdt_err, one block per W (Q as mass per time)\n";
+      for (const auto &[W, rs] : ws) {
+        o << "# W = " << W << "\n";
+        for (const RunRow *r : rs)
+          o << r->meta.L << " " << r->Q_mass() << " " << r->Q_mass_err() << " "
+            << std::fabs(r->dFdt) << " " << r->dFdt_err << "\n";
+        o << "\n\n";
+      }
+    }
+    b << std::setprecision(10) << "set multiplot layout 2,1 title '" << shape
+      << "'\nset grid\nset xlabel 'L'\nset key outside right\nset ylabel 'Q'\nplot ";
+    std::size_t idx = 0;
+    for (const auto &[W, rs] : ws) {
+      b << (idx ? ", " : "") << "'" << dat << "' index " << idx << " u 1:2:3 w yerrorbars pt 7 lc "
+        << idx + 1 << " t 'W = " << W << "'";
+      const auto q = qno.find(W);
+      if (q != qno.end()) {
+        double mean = 0;
+        for (double v : q->second)
+          mean += v / static_cast<double>(q->second.size());
+        b << ", " << mean << " dt 3 lc " << idx + 1 << " t 'Q_{no}, W = " << W << "'";
+      }
+      ++idx;
+    }
+    b << "\nset ylabel '|dF/dt|'\nplot ";
+    idx = 0;
+    for (const auto &[W, rs] : ws) {
+      b << (idx ? ", " : "") << "'" << dat << "' index " << idx << " u 1:4:5 w yerrorbars pt 7 lc "
+        << idx + 1 << " t 'W = " << W << "'";
+      ++idx;
+    }
+    b << "\nunset multiplot";
+    for (auto &f : finish(s, b.str(), "800,800", opt))
+      files.push_back(f);
+  }
+  if (files.empty())
+    throw AnalysisError("No run with an obstacle to plot against L; give --shape to `csd run`.");
+  return files;
+}
+
+std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
+                                  const std::vector<ShapeFit> &fits, double g,
+                                  const std::string &stem, const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  std::ostringstream b;
+  b << std::setprecision(10)
+    << "set grid\nset key left top\nset xlabel 'Q (mass per time)'\nset ylabel '|dF/dt|'\n"
+       "set xrange [0:*]\nset yrange [0:*]\nplot ";
+  {
+    auto o = open_out(join(opt.outdir, dat));
+    o << "# Q_mass Q_mass_err |dF/dt| dFdt_err, one block per shape\n";
+    std::size_t idx = 0;
+    for (const auto &f : fits) {
+      o << "# " << f.shape << "\n";
+      for (const auto &r : runs)
+        if (r.meta.shape == f.shape && r.has_force)
+          o << r.Q_mass() << " " << r.Q_mass_err() << " " << std::fabs(r.dFdt) << " " << r.dFdt_err
+            << "\n";
+      o << "\n\n";
+      b << (idx ? ", " : "") << "'" << dat << "' index " << idx
+        << " u 1:3:2:4 w xyerrorbars pt 7 lc " << idx + 1 << " t '" << f.shape << "', "
+        << g * f.origin.slope << "*x lc " << idx + 1 << " t sprintf('C_{SD} = %.3f', "
+        << f.origin.slope << ")";
+      ++idx;
+    }
+  }
+  return finish(stem, b.str(), "800,600", opt);
+}
+
+std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
+                                          const std::string &stem, const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  {
+    auto o = open_out(join(opt.outdir, dat));
+    o << "# span wall_s relerr_Q relerr_dFdt relerr_dFdt_ols\n";
+    for (const auto &p : pts)
+      o << p.span << " " << (std::isnan(p.wall_seconds) ? 0.0 : p.wall_seconds) << " "
+        << p.run.Q_err / std::fabs(p.run.Q) << " " << p.run.dFdt_err / std::fabs(p.run.dFdt) << " "
+        << p.run.dFdt_err_ols / std::fabs(p.run.dFdt) << "\n";
+  }
+  std::ostringstream b;
+  b << "set grid\nset logscale xy\nset xlabel 'analysed span of simulated time'\n"
+       "set ylabel 'relative standard error'\n";
+  if (!pts.empty() && !std::isnan(pts.front().wall_seconds))
+    b << "set x2label 'wall time (s)'\nset x2tics\nset link x2 via x*"
+      << pts.back().wall_seconds / pts.back().span << " inverse x/"
+      << pts.back().wall_seconds / pts.back().span << "\n";
+  b << "plot '" << dat
+    << "' u 1:3 w lp t 'Q', '' u 1:4 w lp t 'dF/dt', '' u 1:5 w lp dt 2 t "
+       "'dF/dt (naive OLS)'";
+  return finish(stem, b.str(), "800,600", opt);
+}
+
+} // namespace csd

@@ -1,0 +1,91 @@
+#include "csd/series.h"
+
+#include "csd/errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace csd {
+
+namespace {
+std::size_t time_column(const Table &t, const SeriesOptions &opt, const std::string &path,
+                        bool &from_steps) {
+  from_steps = false;
+  if (!opt.time.empty()) return t.find(opt.time, path);
+  for (const char *name : {"v_time", "v_t", "time", "Time"}) {
+    const std::size_t c = t.find_name(name);
+    if (c < t.columns.size()) return c;
+  }
+  for (const char *name : {"TimeStep", "Step"}) {
+    const std::size_t c = t.find_name(name);
+    if (c < t.columns.size() && opt.dt) {
+      from_steps = true;
+      return c;
+    }
+  }
+  throw ParseError(path, 0,
+                   "no time column (v_time, v_t, time or Time) found; name it with --time, or "
+                   "give --dt to use TimeStep times the time step.");
+}
+} // namespace
+
+Series make_series(const Table &table, const SeriesOptions &opt, const std::string &path) {
+  Series s;
+  s.source = path;
+  s.mass_per_grain = opt.mass_per_grain;
+  if (!(opt.mass_per_grain > 0))
+    throw InputError("--mass-per-grain must be positive (pi/6 = 0.5235987755982988 in reduced "
+                     "units).");
+  bool from_steps = false;
+  const std::size_t ct = time_column(table, opt, path, from_steps);
+  const std::size_t cc =
+      opt.mass.empty() ? table.find(opt.count, path) : table.find(opt.mass, path);
+  s.has_force = opt.force != "none";
+  const std::size_t cf = s.has_force ? table.find(opt.force, path) : 0;
+  const double scale_t = from_steps ? *opt.dt : 1.0;
+  const double t0 = opt.t0 ? *opt.t0 : (table.rows() ? table.at(0, ct) * scale_t : 0.0);
+  double prev = -INFINITY;
+  std::size_t prev_line = 0;
+  std::vector<double> raw_f, raw_c;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const double t = table.at(r, ct) * scale_t;
+    if (t < prev)
+      throw ParseError(path, table.lines[r],
+                       "time goes backwards (" + std::to_string(t) + " after " +
+                           std::to_string(prev) + " at line " + std::to_string(prev_line) +
+                           "); the file mixes runs that restart the clock: split it, or "
+                           "reset_timestep consistently.");
+    if (t == prev) continue; // the same output step written twice at a run boundary
+    prev = t;
+    prev_line = table.lines[r];
+    if (t < t0) continue;
+    s.t.push_back(t);
+    raw_c.push_back(table.at(r, cc));
+    raw_f.push_back(s.has_force ? table.at(r, cf) : 0.0);
+    s.lines.push_back(table.lines[r]);
+  }
+  if (s.t.size() < 3)
+    throw AnalysisError(path + ": only " + std::to_string(s.t.size()) +
+                        " output rows at or after t0 = " + std::to_string(t0) +
+                        "; a fit needs at least 3. Check --t0, or run longer.");
+  if (opt.force_sign != 0) {
+    s.force_sign = opt.force_sign > 0 ? 1 : -1;
+  } else {
+    double mean = 0;
+    for (double v : raw_f)
+      mean += v;
+    s.force_sign = mean < 0 ? -1 : 1;
+  }
+  const double per_grain = opt.mass.empty() ? 1.0 : 1.0 / opt.mass_per_grain;
+  s.grains.resize(s.t.size());
+  s.M.resize(s.t.size());
+  s.F.resize(s.t.size());
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    s.grains[i] = (raw_c[i] - raw_c[0]) * per_grain;
+    s.M[i] = s.grains[i] * opt.mass_per_grain;
+    s.F[i] = s.force_sign * (raw_f[i] - raw_f[0]);
+  }
+  return s;
+}
+
+} // namespace csd

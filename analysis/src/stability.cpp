@@ -1,0 +1,124 @@
+#include "csd/stability.h"
+
+#include "csd/errors.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_sf_gamma.h>
+
+#include <cmath>
+#include <memory>
+
+namespace csd {
+
+namespace {
+
+struct HertzParams {
+  double kn, gamma_n, meff, reff;
+};
+
+// y = (delta, delta'); meff delta'' = -sqrt(reff delta) (kn delta + meff gamma_n delta').
+int hertz_rhs(double, const double y[], double dydt[], void *p) {
+  const auto &h = *static_cast<HertzParams *>(p);
+  const double d = std::max(y[0], 0.0);
+  dydt[0] = y[1];
+  dydt[1] = -std::sqrt(h.reff * d) * (h.kn * d / h.meff + h.gamma_n * y[1]);
+  return GSL_SUCCESS;
+}
+
+// Integrates one damped Hertz collision; returns (contact time, restitution).
+void hertz_damped(const ContactInput &in, ContactResult &r) {
+  HertzParams hp{in.kn, in.gamma_n, r.meff, r.reff};
+  gsl_odeiv2_system sys{&hertz_rhs, nullptr, 2, &hp};
+  const double h0 = r.contact_time_undamped * 1e-4;
+  std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> drv(
+      gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, h0, 1e-12, 1e-12),
+      &gsl_odeiv2_driver_free);
+  // March in small fixed output steps, then bisect the last one for the exit time.
+  double t = 0, y[2] = {0, in.v};
+  const double step = r.contact_time_undamped / 2000;
+  const double tmax = 1000 * r.contact_time_undamped;
+  while (t < tmax) {
+    double tn = t, yn[2] = {y[0], y[1]};
+    gsl_odeiv2_driver_reset(drv.get());
+    if (gsl_odeiv2_driver_apply(drv.get(), &tn, t + step, yn) != GSL_SUCCESS)
+      throw AnalysisError("The Hertz collision integration failed; check kn, gamma_n and v.");
+    if (yn[0] < 0 && t > 0) {
+      double lo = 0, hi = step;
+      for (int i = 0; i < 60; ++i) { // bisection on the sub-step for delta = 0
+        const double mid = 0.5 * (lo + hi);
+        double tm = t, ym[2] = {y[0], y[1]};
+        gsl_odeiv2_driver_reset(drv.get());
+        gsl_odeiv2_driver_apply(drv.get(), &tm, t + mid, ym);
+        (ym[0] < 0 ? hi : lo) = mid;
+      }
+      double te = t, ye[2] = {y[0], y[1]};
+      gsl_odeiv2_driver_reset(drv.get());
+      gsl_odeiv2_driver_apply(drv.get(), &te, t + hi, ye);
+      r.contact_time = te;
+      r.restitution = std::fabs(ye[1]) / in.v;
+      return;
+    }
+    t = tn;
+    y[0] = yn[0];
+    y[1] = yn[1];
+  }
+  throw InputError("The Hertz contact does not end within 1000 undamped contact times: the "
+                   "damping gamma_n is so large that the grains stick; lower gamma_n.");
+}
+
+} // namespace
+
+double hertz_contact_prefactor() {
+  // int_0^1 (1 - x^p)^(-1/2) dx = Gamma(1 + 1/p) Gamma(1/2) / Gamma(1/p + 1/2), p = 5/2.
+  const double integral = gsl_sf_gamma(1.4) * std::sqrt(M_PI) / gsl_sf_gamma(0.9);
+  return 2 * integral * std::pow(1.25, 0.4);
+}
+
+ContactResult contact(const ContactInput &in) {
+  if (!(in.kn > 0)) throw InputError("--kn must be positive.");
+  if (!(in.mass > 0)) throw InputError("--mass must be positive.");
+  if (!(in.radius > 0)) throw InputError("--radius must be positive.");
+  if (!(in.gamma_n >= 0)) throw InputError("--gamma-n must not be negative.");
+  if (!(in.warn_divisor > 0) || !(in.fail_divisor > 0))
+    throw InputError("The dt divisors must be positive.");
+  ContactResult r;
+  r.meff = in.partner == Partner::Grain ? in.mass / 2 : in.mass;
+  r.reff = in.partner == Partner::Wall ? in.radius : in.radius / 2;
+  if (in.model == ContactModel::Hooke) {
+    r.omega0 = std::sqrt(in.kn / r.meff);
+    const double w2 = in.kn / r.meff - 0.25 * in.gamma_n * in.gamma_n;
+    if (!(w2 > 0))
+      throw InputError("The Hooke contact is overdamped ((gamma_n/2)^2 >= kn/meff): grains do not "
+                       "rebound and there is no contact time; lower --gamma-n below " +
+                       std::to_string(2 * r.omega0) + ".");
+    r.contact_time_undamped = M_PI / r.omega0;
+    r.contact_time = M_PI / std::sqrt(w2);
+    r.restitution = std::exp(-0.5 * in.gamma_n * r.contact_time);
+    r.delta_max = in.v / r.omega0;
+  } else {
+    if (!(in.v > 0)) throw InputError("--v (impact speed) must be positive for Hertz contacts.");
+    const double K = in.kn * std::sqrt(r.reff);
+    r.delta_max = std::pow(5 * r.meff * in.v * in.v / (4 * K), 0.4);
+    r.contact_time_undamped =
+        hertz_contact_prefactor() * std::pow(r.meff * r.meff / (K * K * in.v), 0.2);
+    if (in.gamma_n > 0) {
+      hertz_damped(in, r);
+    } else {
+      r.contact_time = r.contact_time_undamped;
+      r.restitution = 1;
+    }
+  }
+  const double tc = std::min(r.contact_time, r.contact_time_undamped);
+  r.dt_max = tc / in.warn_divisor;
+  r.dt_hard = tc / in.fail_divisor;
+  return r;
+}
+
+std::string classify_dt(const ContactResult &r, double dt) {
+  if (dt > r.dt_hard) return "fail";
+  if (dt > r.dt_max) return "warn";
+  return "ok";
+}
+
+} // namespace csd

@@ -1,0 +1,370 @@
+#include "csd/table.h"
+
+#include "csd/errors.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+namespace csd {
+
+using nlohmann::json;
+
+double Units::time() const {
+  return si ? std::sqrt(d / g) : 1.0;
+}
+double Units::mass() const {
+  return si ? rho * d * d * d : 1.0;
+}
+double Units::force() const {
+  return si ? rho * d * d * d * g : 1.0;
+}
+double Units::length() const {
+  return si ? d : 1.0;
+}
+std::string Units::time_unit() const {
+  return si ? "s" : "sqrt(d/g)";
+}
+std::string Units::flow_unit() const {
+  return "grains/" + time_unit();
+}
+std::string Units::mass_flow_unit() const {
+  return si ? "kg/s" : "rho d^3/sqrt(d/g)";
+}
+std::string Units::force_rate_unit() const {
+  return si ? "N/s" : "rho d^3 g/sqrt(d/g)";
+}
+
+namespace {
+
+// Paper Table I (Katsuragi, Anki Reddy, Endo): experiment and simulation C_SD; NAN = not given.
+struct PaperRow {
+  const char *shape, *label;
+  double experiment, simulation;
+};
+constexpr PaperRow kPaper[] = {
+    {"circle", "Circle", 0.353, 0.361},
+    {"triangle", "Triangle", 0.268, 0.285},
+    {"itriangle", "Inverted triangle", 0.355, 0.377},
+    {"ellipse1", "Ellipse (short)", NAN, 0.270},
+    {"ellipse2", "Ellipse (long)", NAN, 0.302},
+    {"bar6", "Bar (short $6d$ width)", NAN, 0.286},
+    {"bar8", "Bar (medium $8d$ width)", NAN, 0.324},
+    {"bar10", "Bar (long $10d$ width)", NAN, 0.373},
+};
+
+std::string quote(const std::string &s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::vector<std::string> csv_fields(const std::string &line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool inq = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (inq) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        inq = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      inq = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string fmt(double v, int prec = 6) {
+  std::ostringstream o;
+  o << std::setprecision(prec) << v;
+  return o.str();
+}
+
+const char *kRunColumns[] = {"source",    "shape",    "W",
+                             "L",         "seed",     "tmin",
+                             "tmax",      "n",        "mass_per_grain",
+                             "Q",         "Q_err",    "Q_err_ols",
+                             "r_M",       "Q_mass",   "Q_mass_err",
+                             "dFdt",      "dFdt_err", "dFdt_err_ols",
+                             "r_F",       "tau_F",    "has_force",
+                             "reliable",  "clogged",  "start_reason",
+                             "end_reason"};
+
+RunRow row_from_json(const json &j, const std::string &path) {
+  RunRow r;
+  try {
+    r.source = j.value("source", path);
+    r.meta.shape = j.at("shape").get<std::string>();
+    r.meta.W = j.value("W", 0.0);
+    r.meta.L = j.value("L", 0.0);
+    r.meta.seed = j.value("seed", 0L);
+    if (j.value("units", std::string("reduced")) != "reduced")
+      throw ParseError(path, 0,
+                       "this result is in SI units; `csd fit` needs the reduced-unit "
+                       "output of `csd run` (without --si).");
+    r.tmin = j.at("tmin").get<double>();
+    r.tmax = j.at("tmax").get<double>();
+    r.n = j.value("n", std::size_t{0});
+    r.mass_per_grain = j.value("mass_per_grain", kGrainMass);
+    r.Q = j.at("Q").get<double>();
+    r.Q_err = j.at("Q_err").get<double>();
+    r.Q_err_ols = j.value("Q_err_ols", 0.0);
+    r.r_M = j.value("r_M", 0.0);
+    r.has_force = j.value("has_force", true);
+    if (r.has_force) {
+      r.dFdt = j.at("dFdt").get<double>();
+      r.dFdt_err = j.at("dFdt_err").get<double>();
+      r.dFdt_err_ols = j.value("dFdt_err_ols", 0.0);
+      r.r_F = j.value("r_F", 0.0);
+      r.tau_F = j.value("tau_F", 1.0);
+    }
+    r.reliable = j.value("reliable", true);
+    r.clogged = j.value("clogged", false);
+    r.start_reason = j.value("start_reason", std::string());
+    r.end_reason = j.value("end_reason", std::string());
+  } catch (const json::exception &e) {
+    throw ParseError(path, 0,
+                     std::string("a run record lacks a field or has a wrong type (") + e.what() +
+                         "); give files written by `csd run --json` or `--csv`.");
+  }
+  check_shape(r.meta.shape);
+  return r;
+}
+
+} // namespace
+
+std::string shape_label(const std::string &shape) {
+  for (const auto &p : kPaper)
+    if (shape == p.shape) return p.label;
+  return shape == "none" ? "No obstacle" : shape;
+}
+
+json run_json(const RunRow &r, const Units &u) {
+  json j;
+  const double tt = u.time();
+  j["source"] = r.source;
+  j["shape"] = r.meta.shape;
+  j["W"] = r.meta.W * u.length();
+  j["L"] = r.meta.L * u.length();
+  j["seed"] = r.meta.seed;
+  j["units"] = u.si ? "SI" : "reduced";
+  j["tmin"] = r.tmin * tt;
+  j["tmax"] = r.tmax * tt;
+  j["n"] = r.n;
+  j["mass_per_grain"] = r.mass_per_grain * u.mass();
+  j["Q"] = r.Q / tt;
+  j["Q_err"] = r.Q_err / tt;
+  j["Q_err_ols"] = r.Q_err_ols / tt;
+  j["r_M"] = r.r_M;
+  j["Q_mass"] = r.Q_mass() * u.mass() / tt;
+  j["Q_mass_err"] = r.Q_mass_err() * u.mass() / tt;
+  j["has_force"] = r.has_force;
+  if (r.has_force) {
+    j["dFdt"] = r.dFdt * u.force() / tt;
+    j["dFdt_err"] = r.dFdt_err * u.force() / tt;
+    j["dFdt_err_ols"] = r.dFdt_err_ols * u.force() / tt;
+    j["r_F"] = r.r_F;
+    j["tau_F"] = r.tau_F;
+  }
+  j["reliable"] = r.reliable;
+  j["clogged"] = r.clogged;
+  j["start_reason"] = r.start_reason;
+  j["end_reason"] = r.end_reason;
+  j["unit_Q"] = u.flow_unit();
+  j["unit_Q_mass"] = u.mass_flow_unit();
+  j["unit_dFdt"] = u.force_rate_unit();
+  return j;
+}
+
+void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Units &u) {
+  // SI tables get "_SI" column names so that they cannot be read back as reduced units.
+  bool first = true;
+  for (const char *c : kRunColumns) {
+    const std::string name = c;
+    const bool unit = name != "source" && name != "shape" && name != "seed" && name != "n" &&
+                      name.rfind("r_", 0) != 0 && name != "tau_F" && name != "has_force" &&
+                      name != "reliable" && name != "clogged" &&
+                      name.find("reason") == std::string::npos;
+    os << (first ? "" : ",") << name << (u.si && unit ? "_SI" : "");
+    first = false;
+  }
+  os << "\n";
+  for (const auto &r : rows) {
+    const json j = run_json(r, u);
+    first = true;
+    for (const char *c : kRunColumns) {
+      os << (first ? "" : ",");
+      first = false;
+      if (!j.contains(c)) continue;
+      const json &v = j.at(c);
+      if (v.is_string())
+        os << quote(v.get<std::string>());
+      else if (v.is_boolean())
+        os << (v.get<bool>() ? 1 : 0);
+      else if (v.is_number_float())
+        os << std::setprecision(10) << v.get<double>();
+      else
+        os << v.dump();
+    }
+    os << "\n";
+  }
+}
+
+void write_runs_markdown(std::ostream &os, const std::vector<RunRow> &rows, const Units &u) {
+  os << "| Shape | W | L | Q (" << u.flow_unit() << ") | dQ | |dF/dt| (" << u.force_rate_unit()
+     << ") | d(dF/dt) | r_M | r_F | window (" << u.time_unit() << ") |\n";
+  os << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto &r : rows) {
+    const double tt = u.time(), fr = u.force() / tt;
+    os << "| " << shape_label(r.meta.shape) << " | " << fmt(r.meta.W * u.length(), 4) << " | "
+       << fmt(r.meta.L * u.length(), 4) << " | " << fmt(r.Q / tt, 5) << " | "
+       << fmt(r.Q_err / tt, 2) << " | " << (r.has_force ? fmt(std::fabs(r.dFdt) * fr, 4) : "-")
+       << " | " << (r.has_force ? fmt(r.dFdt_err * fr, 2) : "-") << " | " << fmt(r.r_M, 4) << " | "
+       << (r.has_force ? fmt(r.r_F, 3) : "-") << " | " << fmt(r.tmin * tt, 4) << "-"
+       << fmt(r.tmax * tt, 4) << (r.clogged ? " (clog)" : "") << " |\n";
+  }
+}
+
+std::vector<RunRow> read_runs(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw ParseError(path, 0, "cannot open the file; check the path.");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) throw ParseError(path, 0, "the file is empty.");
+  std::vector<RunRow> rows;
+  if (text[first] == '{' || text[first] == '[') {
+    json j;
+    try {
+      j = json::parse(text);
+    } catch (const json::parse_error &e) {
+      throw ParseError(path, 0, std::string("invalid JSON (") + e.what() + ").");
+    }
+    const json &list = j.is_array() ? j : (j.contains("runs") ? j.at("runs") : json::array({j}));
+    for (const auto &r : list)
+      rows.push_back(row_from_json(r, path));
+    return rows;
+  }
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  const auto header = csv_fields(line);
+  std::size_t lineno = 1;
+  while (std::getline(lines, line)) {
+    ++lineno;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto f = csv_fields(line);
+    if (f.size() != header.size())
+      throw ParseError(path, lineno,
+                       "the row has " + std::to_string(f.size()) + " fields, the header " +
+                           std::to_string(header.size()) +
+                           "; the table is truncated or edited: "
+                           "repair it or rerun `csd run --csv`.");
+    json j;
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      const std::string &k = header[i];
+      if (k.size() > 3 && k.compare(k.size() - 3, 3, "_SI") == 0) j["units"] = "SI";
+      if (f[i].empty()) continue;
+      if (k == "source" || k == "shape" || k.find("reason") != std::string::npos) {
+        j[k] = f[i];
+      } else if (k == "has_force" || k == "reliable" || k == "clogged") {
+        j[k] = f[i] == "1";
+      } else if (k == "seed" || k == "n") {
+        j[k] = std::stol(f[i]);
+      } else {
+        j[k] = parse_number(f[i], path, lineno, i + 1);
+      }
+    }
+    rows.push_back(row_from_json(j, path + ":" + std::to_string(lineno)));
+  }
+  if (rows.empty()) throw ParseError(path, 0, "the table has a header but no runs.");
+  return rows;
+}
+
+json shapes_json(const std::vector<ShapeFit> &fits) {
+  json out = json::object();
+  for (const auto &f : fits) {
+    json j;
+    j["label"] = shape_label(f.shape);
+    j["n"] = f.sources.size();
+    j["csd"] = f.origin.slope;
+    j["csd_err"] = f.origin.slope_err;
+    j["csd_err_stat"] = f.origin.slope_err_stat;
+    j["chi2"] = f.origin.chi2;
+    j["ndof"] = f.origin.ndof;
+    if (f.free) {
+      j["free_intercept"] = f.free->intercept;
+      j["free_intercept_err"] = f.free->intercept_err;
+      j["free_slope"] = f.free->slope;
+      j["free_slope_err"] = f.free->slope_err;
+    }
+    json runs = json::array();
+    for (std::size_t i = 0; i < f.sources.size(); ++i)
+      runs.push_back({{"source", f.sources[i]},
+                      {"residual", f.origin.residuals[i]},
+                      {"pull", f.origin.pulls[i]}});
+    j["runs"] = runs;
+    for (const auto &p : kPaper)
+      if (f.shape == p.shape) j["paper_simulation"] = p.simulation;
+    out[f.shape] = j;
+  }
+  return out;
+}
+
+void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits) {
+  os << "shape,n,csd,csd_err,csd_err_stat,chi2,ndof,free_intercept,free_intercept_err,"
+        "free_slope,free_slope_err\n";
+  for (const auto &f : fits) {
+    os << f.shape << "," << f.sources.size() << "," << std::setprecision(8) << f.origin.slope << ","
+       << f.origin.slope_err << "," << f.origin.slope_err_stat << "," << f.origin.chi2 << ","
+       << f.origin.ndof;
+    if (f.free)
+      os << "," << f.free->intercept << "," << f.free->intercept_err << "," << f.free->slope << ","
+         << f.free->slope_err;
+    else
+      os << ",,,,";
+    os << "\n";
+  }
+}
+
+void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) {
+  // Rows in the paper's order, then any shape the paper lacks; columns as Table I plus ours.
+  std::map<std::string, const ShapeFit *> by;
+  for (const auto &f : fits)
+    by[f.shape] = &f;
+  os << "| Shape | Experiment (paper) | Simulation (paper) | This work | runs |\n";
+  os << "|---|---|---|---|---|\n";
+  auto paper = [](double v) { return std::isnan(v) ? std::string("-") : fmt(v, 3); };
+  for (const auto &p : kPaper) {
+    const auto it = by.find(p.shape);
+    os << "| " << p.label << " | " << paper(p.experiment) << " | " << paper(p.simulation) << " | ";
+    if (it != by.end())
+      os << fmt(it->second->origin.slope, 3) << " ± " << fmt(it->second->origin.slope_err, 2)
+         << " | " << it->second->sources.size();
+    else
+      os << "- | 0";
+    os << " |\n";
+  }
+}
+
+} // namespace csd

@@ -1,0 +1,228 @@
+#include "csd/window.h"
+
+#include "csd/errors.h"
+#include "csd/fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace csd {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+std::size_t lower(const std::vector<double> &t, double v) {
+  return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), v) - t.begin());
+}
+
+// Index of the first sample of the steady flow in [b, e).
+std::size_t startup_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt,
+                        std::string &reason) {
+  const double grains = s.grains[e - 1] - s.grains[b];
+  const double span = s.t[e - 1] - s.t[b];
+  const auto nbins = static_cast<std::size_t>(grains / opt.min_grains_per_bin);
+  if (nbins < 4) {
+    reason = "start of the data (too little outflow to detect a start-up transient)";
+    return b;
+  }
+  const double width = span / static_cast<double>(nbins);
+  std::vector<double> rate(nbins);
+  std::vector<std::size_t> edge(nbins + 1);
+  for (std::size_t k = 0; k <= nbins; ++k)
+    edge[k] = std::min(e - 1, lower(s.t, s.t[b] + width * static_cast<double>(k)));
+  for (std::size_t k = 0; k < nbins; ++k)
+    rate[k] = (s.grains[edge[k + 1]] - s.grains[edge[k]]) / width;
+  std::vector<double> sorted = rate;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(nbins / 2),
+                   sorted.end());
+  const double median = sorted[nbins / 2];
+  const double low = median - opt.startup_sigma * std::sqrt(median * width) / width;
+  for (std::size_t k = 0; k + 1 < nbins; ++k)
+    if (rate[k] >= low && rate[k + 1] >= low) {
+      reason = k == 0 ? "start of the data (no start-up transient detected)"
+                      : "end of the start-up transient (outflow rate reaches the steady rate)";
+      return edge[k];
+    }
+  reason = "start of the data (no steady outflow rate found)";
+  return b;
+}
+
+// One past the last sample before a clog (or the silo running empty), or e.
+std::size_t clog_end(const Series &s, std::size_t b, std::size_t e, double clog_time,
+                     double &since) {
+  std::size_t last = e;
+  for (std::size_t i = b + 1; i < e; ++i) {
+    if (s.grains[i] > s.grains[i - 1]) {
+      last = i;
+    } else if (last != e && s.t[i] - s.t[last] >= clog_time) {
+      since = s.t[last];
+      return last + 1;
+    }
+  }
+  return e;
+}
+
+// Broken-line fit F = a + b t + c max(0, t - t_j) over [b, e), best break j in [jlo, jhi)
+// (offsets from b); se_c is the standard error of c, inflated by the residuals' tau_int.
+struct Hinge {
+  bool found = false;
+  std::size_t j = 0;
+  double a = 0, b = 0, c = 0, se_c = INFINITY;
+};
+
+Hinge hinge_fit(const Series &s, std::size_t b, std::size_t e, std::size_t jlo, std::size_t jhi) {
+  Hinge best;
+  const std::size_t n = e - b;
+  const double t0 = s.t[b];
+  // Suffix sums (t centred on t0 for accuracy) give every candidate's normal equations in O(1).
+  std::vector<double> S0(n + 1, 0), S1(n + 1, 0), S2(n + 1, 0), Sy(n + 1, 0), Sty(n + 1, 0);
+  double syy = 0;
+  for (std::size_t k = n; k-- > 0;) {
+    const double t = s.t[b + k] - t0, y = s.F[b + k];
+    S0[k] = S0[k + 1] + 1;
+    S1[k] = S1[k + 1] + t;
+    S2[k] = S2[k + 1] + t * t;
+    Sy[k] = Sy[k + 1] + y;
+    Sty[k] = Sty[k + 1] + t * y;
+    syy += y * y;
+  }
+  double best_sse = INFINITY, best_cc = 0;
+  for (std::size_t j = jlo; j < jhi && j < n; ++j) {
+    const double tj = s.t[b + j] - t0;
+    const double h1 = S1[j] - tj * S0[j], h2 = S2[j] - 2 * tj * S1[j] + tj * tj * S0[j];
+    const double th = S2[j] - tj * S1[j], yh = Sty[j] - tj * Sy[j];
+    // Normal equations A p = v for p = (a, b, c), regressors (1, t, h); Cramer's rule.
+    const double A[3][3] = {{S0[0], S1[0], h1}, {S1[0], S2[0], th}, {h1, th, h2}};
+    const double v[3] = {Sy[0], Sty[0], yh};
+    auto det3 = [](const double M[3][3]) {
+      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    };
+    const double det = det3(A);
+    if (!(std::fabs(det) > 0)) continue;
+    double p[3];
+    for (int col = 0; col < 3; ++col) {
+      double M[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          M[r][c] = c == col ? v[r] : A[r][c];
+      p[col] = det3(M) / det;
+    }
+    const double sse = syy - (p[0] * v[0] + p[1] * v[1] + p[2] * v[2]);
+    if (sse < best_sse) {
+      best_sse = sse;
+      best_cc = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) / det; // (A^-1)_cc
+      best.found = true;
+      best.j = j;
+      best.a = p[0];
+      best.b = p[1];
+      best.c = p[2];
+    }
+  }
+  if (!best.found) return best;
+  // The broken line's own residuals: their correlation time inflates the naive error of c.
+  std::vector<double> res(n);
+  const double tj = s.t[b + best.j] - t0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = s.t[b + k] - t0;
+    res[k] = s.F[b + k] - (best.a + best.b * t + best.c * std::max(0.0, t - tj));
+  }
+  const double tau = integrated_autocorr_time(autocorrelation(res)).tau;
+  const double sigma2 = std::max(best_sse, 0.0) / static_cast<double>(n - 3);
+  best.se_c = std::sqrt(sigma2 * best_cc * tau);
+  return best;
+}
+
+std::size_t min_segment(std::size_t n, const WindowOptions &opt) {
+  return std::max<std::size_t>(10, static_cast<std::size_t>(opt.min_tail_fraction * double(n)));
+}
+
+// Start of the linear decrease of F in the first half of [b, e), or b: the load may first
+// rise or stay level while the flow sets in.
+std::size_t force_start(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
+  const std::size_t n = e - b, seg = min_segment(n, opt);
+  if (n < 4 * seg) return b;
+  const Hinge h = hinge_fit(s, b, e, seg, n / 2);
+  const double after = h.b + h.c;
+  const bool accept =
+      h.found && after < 0 && h.b > 0.5 * after && std::fabs(h.c) > opt.break_sigma * h.se_c;
+  return accept ? b + h.j : b;
+}
+
+// End of the linear decrease of F in the second half of [b, e), or e.
+std::size_t force_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
+  const std::size_t n = e - b, seg = min_segment(n, opt);
+  if (n < 4 * seg) return e;
+  const Hinge h = hinge_fit(s, b, e, n / 2, n - seg + 1);
+  const bool accept = h.found && h.b < 0 &&
+                      std::fabs(h.b + h.c) < opt.break_ratio * std::fabs(h.b) &&
+                      std::fabs(h.c) > opt.break_sigma * h.se_c;
+  return accept ? b + h.j : e;
+}
+
+} // namespace
+
+Window find_window(const Series &s, const WindowOptions &opt) {
+  Window w;
+  const std::size_t n = s.t.size();
+  w.begin = opt.tmin ? lower(s.t, *opt.tmin) : 0;
+  w.end = opt.tmax ? static_cast<std::size_t>(std::upper_bound(s.t.begin(), s.t.end(), *opt.tmax) -
+                                              s.t.begin())
+                   : n;
+  w.start_reason = opt.tmin ? "--tmin" : "";
+  w.end_reason = opt.tmax ? "--tmax" : "end of the data";
+  if (w.end <= w.begin + 2)
+    throw AnalysisError(s.source + ": the window [" + num(opt.tmin.value_or(s.t.front())) + ", " +
+                        num(opt.tmax.value_or(s.t.back())) + "] holds " +
+                        std::to_string(w.end > w.begin ? w.end - w.begin : 0) +
+                        " points, fewer than the 3 a fit needs; widen --tmin/--tmax (the data "
+                        "span t = " +
+                        num(s.t.front()) + " to " + num(s.t.back()) + ").");
+  if (!(s.grains[w.end - 1] > s.grains[w.begin]))
+    throw AnalysisError(s.source + ": no grain flows out between t = " + num(s.t[w.begin]) +
+                        " and t = " + num(s.t[w.end - 1]) +
+                        "; the exit is closed or clogged from the start, or --count names the "
+                        "wrong column. Check the run, or choose another window.");
+  if (!opt.tmax) {
+    double since = 0;
+    const std::size_t e = clog_end(s, w.begin, w.end, opt.clog_time, since);
+    if (e < w.end) {
+      w.end = e;
+      w.clogged = true;
+      w.end_reason =
+          "clog or empty silo: no outflow for " + num(opt.clog_time) + " after t = " + num(since);
+    }
+  }
+  if (!opt.tmin) {
+    w.begin = startup_end(s, w.begin, w.end, opt, w.start_reason);
+    if (opt.detect_break && s.has_force) {
+      const std::size_t b = force_start(s, w.begin, w.end, opt);
+      if (b > w.begin) {
+        w.begin = b;
+        w.start_reason = "start of the linear decrease of F(t) (start-up transient of the load)";
+      }
+    }
+  }
+  if (!opt.tmax && opt.detect_break && s.has_force) {
+    const std::size_t e = force_end(s, w.begin, w.end, opt);
+    if (e < w.end) {
+      w.end = e;
+      w.end_reason = "F(t) stops being linear (pile surface reaches the obstacle)";
+    }
+  }
+  if (w.end <= w.begin + 2)
+    throw AnalysisError(s.source + ": the steady window found holds fewer than 3 points; "
+                                   "set it by hand with --tmin/--tmax.");
+  w.tmin = s.t[w.begin];
+  w.tmax = s.t[w.end - 1];
+  return w;
+}
+
+} // namespace csd

@@ -1,0 +1,4 @@
+# Parsing throughput of the readers on generated 1 GB files (not part of ctest); see run.sh.
+add_executable(csd_bench_parse bench_parse.cpp)
+target_link_libraries(csd_bench_parse PRIVATE csd benchmark::benchmark)
+silo_warnings(csd_bench_parse)

@@ -1,0 +1,16 @@
+# Unit tests of the analysis library and the csd CLI (run as a child process).
+add_executable(csd_tests
+  test_readers.cpp
+  test_fit.cpp
+  test_window.cpp
+  test_csdfit.cpp
+  test_stability.cpp
+  test_table.cpp
+  test_cli.cpp)
+target_link_libraries(csd_tests PRIVATE csd GTest::gtest GTest::gtest_main)
+target_compile_definitions(csd_tests PRIVATE
+  CSD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CSD_BIN="$<TARGET_FILE:csd_cli>")
+add_dependencies(csd_tests csd_cli)
+silo_warnings(csd_tests)
+gtest_discover_tests(csd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,153 @@
+// The csd binary as a user runs it: JSON on stdout, messages on stderr, exit status.
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <sys/wait.h>
+
+using csdtest::data;
+using csdtest::TempFile;
+using nlohmann::json;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out;
+};
+
+// Runs `csd ARGS`, stderr merged into the output when merge_err.
+Result run_csd(const std::string &args, bool merge_err = false) {
+  const std::string cmd =
+      std::string(CSD_BIN) + " " + args + (merge_err ? " 2>&1" : " 2>/dev/null");
+  FILE *p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
+    out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+} // namespace
+
+TEST(Cli, HelpShowsUnitsAndSubcommands) {
+  const auto r = run_csd("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char *s : {"run", "fit", "table", "plot", "convergence", "stability", "sqrt(d/g)"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  EXPECT_NE(run_csd("run --help").out.find("--mass-per-grain"), std::string::npos);
+}
+
+// Q from the real LAMMPS series against a model-free estimate: grains discharged over the
+// window divided by its length (the fit and this differ by the count's noise, < 2 %).
+TEST(Cli, RunJsonOnRealLammpsSeries) {
+  const auto r = run_csd("run " + data("series.txt") + " --json --shape circle --W 5 --L 3.5");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = json::parse(r.out);
+  for (const char *k : {"Q", "Q_err", "dFdt", "dFdt_err", "tmin", "tmax", "Q_err_ols",
+                        "dFdt_err_ols", "r_M", "r_F", "Q_mass"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["shape"], "circle");
+  // series.txt: 0 grains at t = 6, 329 at t = 66 (last line of the file).
+  const double tmin = j["tmin"].get<double>(), tmax = j["tmax"].get<double>();
+  EXPECT_GE(tmin, 6.0);
+  EXPECT_LE(tmax, 66.0);
+  EXPECT_NEAR(j["Q"].get<double>(), 329.0 / 60.0, 0.02 * 329.0 / 60.0);
+  EXPECT_NEAR(j["Q_mass"].get<double>(), j["Q"].get<double>() * 0.5235987755982988, 1e-9);
+  EXPECT_LT(j["dFdt"].get<double>(), 0); // the load decreases
+  // The correlated force noise: the honest error is several times the naive one.
+  EXPECT_GT(j["dFdt_err"].get<double>(), 3 * j["dFdt_err_ols"].get<double>());
+}
+
+TEST(Cli, RunFromDumpAgreesWithSeries) {
+  const auto a =
+      json::parse(run_csd("run " + data("series.txt") + " --json --tmin 10 --tmax 60").out);
+  const auto r = run_csd("run --dump " + data("dump.txt.gz") +
+                         " --exit-y 0 --obstacle-type 3 --grain-type 1 --json --tmin 10 --tmax 60");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto b = json::parse(r.out);
+  EXPECT_NEAR(b["Q"].get<double>(), a["Q"].get<double>(), 3 * b["Q_err"].get<double>());
+}
+
+TEST(Cli, MalformedInputFailsWithMessage) {
+  TempFile tf("# TimeStep v_time f_out[1] f_out[2] f_obs[1] f_obs[2]\n0 0 0 0 0 -5\n50 0.01 1\n");
+  const auto r = run_csd("run " + tf.path(), true);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find(tf.path() + ":3:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("truncated"), std::string::npos) << r.out;
+  const auto c = run_csd("run " + data("series.txt") + " --force f_nope", true);
+  EXPECT_NE(c.status, 0);
+  EXPECT_NE(c.out.find("no column named 'f_nope'"), std::string::npos) << c.out;
+  const auto s = run_csd("run " + data("series.txt") + " --shape square", true);
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.out.find("Unknown shape"), std::string::npos) << s.out;
+}
+
+// Three synthetic runs on the line |dF/dt| = 0.3 Q_mass, through csv -> csd fit --json.
+TEST(Cli, FitJsonGivesCsdPerShape) {
+  std::string csv = "source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\n";
+  for (double q : {8.0, 12.0, 20.0}) {
+    const double dfdt = -0.3 * q * 0.5235987755982988;
+    csv += "r" + std::to_string(int(q)) + ",bar8,0,50," + std::to_string(q) + ",0.05," +
+           std::to_string(dfdt) + ",0.2\n";
+  }
+  TempFile tf(csv, ".csv");
+  const auto r = run_csd("fit " + tf.path() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = json::parse(r.out);
+  EXPECT_NEAR(j["bar8"]["csd"].get<double>(), 0.3, 1e-5); // std::to_string keeps 6 decimals
+  EXPECT_GT(j["bar8"]["csd_err"].get<double>(), 0);
+}
+
+TEST(Cli, StabilityJson) {
+  const auto r = run_csd("stability --model hooke --kn 2e5 --gamma-n 50 --json --dt 5e-5");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = json::parse(r.out);
+  const double meff = M_PI / 12;
+  EXPECT_NEAR(j["contact_time"].get<double>(), M_PI / std::sqrt(2e5 / meff - 625), 1e-12);
+  EXPECT_NEAR(j["dt_max"].get<double>(), j["contact_time_undamped"].get<double>() / 50, 1e-12);
+  EXPECT_EQ(j["verdict"], "ok");
+  // A step above t_c/10 is refused with exit status 3.
+  EXPECT_EQ(run_csd("stability --model hooke --kn 2e5 --gamma-n 50 --dt 1e-2").status, 3);
+}
+
+TEST(Cli, TableAndPlot) {
+  const auto run = run_csd("run " + data("series.txt") + " --csv --shape circle --W 5 --L 3.5");
+  ASSERT_EQ(run.status, 0);
+  TempFile tf(run.out, ".csv");
+  const auto t = run_csd("table " + tf.path());
+  EXPECT_EQ(t.status, 0);
+  EXPECT_NE(t.out.find("| Circle | 5 | 3.5 |"), std::string::npos) << t.out;
+  const auto s = run_csd("table --shapes " + tf.path());
+  EXPECT_NE(s.out.find("| Circle | 0.353 | 0.361 |"), std::string::npos) << s.out;
+  const std::string dir = ::testing::TempDir();
+  const auto p = run_csd("plot " + tf.path() + " --out " + dir);
+  ASSERT_EQ(p.status, 0) << p.out;
+  for (const char *f : {"dfdt_vs_Q.png", "dfdt_vs_Q.svg", "q_dfdt_vs_L_circle.png"})
+    EXPECT_NE(p.out.find(f), std::string::npos) << p.out;
+  FILE *png = std::fopen((dir + "/dfdt_vs_Q.png").c_str(), "rb");
+  ASSERT_NE(png, nullptr);
+  unsigned char sig[4] = {0, 0, 0, 0};
+  EXPECT_EQ(std::fread(sig, 1, 4, png), 4u);
+  std::fclose(png);
+  EXPECT_EQ(sig[1], 'P'); // \x89PNG
+}
+
+TEST(Cli, ConvergenceWithLog) {
+  const auto r = run_csd("convergence " + data("series.txt") + " --log " + data("log.lammps") +
+                         " --steps 4 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = json::parse(r.out);
+  const auto &pts = j["runs"][0]["points"];
+  ASSERT_EQ(pts.size(), 4u);
+  // The last run of log.lammps took loop_seconds for 150000 steps of 2e-4: wall time grows
+  // with the span, and the error of dF/dt shrinks.
+  EXPECT_GT(pts[3]["wall_seconds"].get<double>(), pts[0]["wall_seconds"].get<double>());
+  EXPECT_LT(pts[3]["dFdt_err"].get<double>(), pts[0]["dFdt_err"].get<double>());
+}

@@ -1,0 +1,130 @@
+// Straight-line fits: exact recovery, white noise, and the coverage of the autocorrelation-
+// corrected error for AR(1) noise (the case the force series is in).
+#include "csd/errors.h"
+#include "csd/fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+std::vector<double> ramp(std::size_t n, double dt) {
+  std::vector<double> t(n);
+  for (std::size_t i = 0; i < n; ++i)
+    t[i] = static_cast<double>(i) * dt;
+  return t;
+}
+
+// Stationary AR(1) noise u_i = phi u_{i-1} + eps_i, unit innovations.
+std::vector<double> ar1(std::size_t n, double phi, std::mt19937_64 &rng) {
+  std::normal_distribution<double> g(0, 1);
+  std::vector<double> u(n);
+  u[0] = g(rng) / std::sqrt(1 - phi * phi);
+  for (std::size_t i = 1; i < n; ++i)
+    u[i] = phi * u[i - 1] + g(rng);
+  return u;
+}
+
+TEST(Fit, ExactLineIsRecoveredExactly) {
+  const auto t = ramp(50, 0.1);
+  std::vector<double> y(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    y[i] = 3.0 - 2.5 * t[i];
+  const auto f = csd::fit_line(t, y);
+  EXPECT_NEAR(f.slope, -2.5, 1e-12);
+  EXPECT_NEAR(f.intercept, 3.0, 1e-12);
+  EXPECT_NEAR(f.r, -1.0, 1e-12);
+  EXPECT_LT(f.slope_err, 1e-12);
+}
+
+TEST(Fit, SubrangeUsesOnlyItsPoints) {
+  const auto t = ramp(100, 1.0);
+  std::vector<double> y(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    y[i] = i < 50 ? 1.0 * t[i] : 50.0 + 4.0 * (t[i] - 50);
+  EXPECT_NEAR(csd::fit_line(t, y, 50, 100).slope, 4.0, 1e-12);
+  EXPECT_NEAR(csd::fit_line(t, y, 0, 50).slope, 1.0, 1e-12);
+}
+
+// White noise: the corrected error must agree with the naive one (both are right), and the
+// slope lies within 4 sigma (a 6e-5 chance of failing for a correct fit).
+TEST(Fit, WhiteNoiseErrorsMatchNaive) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 0.5);
+  const auto t = ramp(4000, 0.01);
+  std::vector<double> y(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    y[i] = 1.0 + 0.7 * t[i] + g(rng);
+  const auto f = csd::fit_line(t, y);
+  EXPECT_NEAR(f.slope, 0.7, 4 * f.slope_err);
+  // The HAC window over white noise is ~5 lags: the estimate scatters ~10 % around the truth.
+  EXPECT_NEAR(f.slope_err / f.slope_err_ols, 1.0, 0.2);
+  EXPECT_LT(f.tau_int, 1.3);
+}
+
+TEST(Fit, TooFewPointsSaysSo) {
+  const std::vector<double> t = {0, 1}, y = {0, 1};
+  try {
+    csd::fit_line(t, y);
+    FAIL() << "no exception";
+  } catch (const csd::AnalysisError &e) {
+    EXPECT_NE(std::string(e.what()).find("needs at least 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Fit, AutocorrelationOfAr1) {
+  std::mt19937_64 rng(5);
+  const double phi = 0.9;
+  const auto u = ar1(200000, phi, rng);
+  const auto rho = csd::autocorrelation(u);
+  // 200000 samples, tau ~ 19: the standard error of rho(1) is ~0.002.
+  EXPECT_NEAR(rho[1], phi, 0.01);
+  EXPECT_NEAR(rho[5], std::pow(phi, 5), 0.02);
+  const auto at = csd::integrated_autocorr_time(rho);
+  EXPECT_NEAR(at.tau, (1 + phi) / (1 - phi), 0.1 * (1 + phi) / (1 - phi));
+}
+
+struct CoverageCase {
+  double phi;
+  std::size_t n;
+};
+
+class Ar1Coverage : public ::testing::TestWithParam<CoverageCase> {};
+
+// Over 1000 seeds the 1-sigma interval must cover the true slope in 68.3 % +- 5 % of them. The
+// binomial scatter of the coverage over 1000 seeds is 1.5 %, so +- 5 % leaves room for the
+// estimator's own small-sample bias (runs with ~100 correlation times). The naive OLS error
+// must cover far less (it ignores the correlation): below 40 %.
+TEST_P(Ar1Coverage, OneSigmaCoversTrueSlope) {
+  const auto [phi, n] = GetParam();
+  const double slope = -0.5;
+  const auto t = ramp(n, 0.1);
+  std::mt19937_64 rng(static_cast<unsigned long>(phi * 1000) + n);
+  const int seeds = 1000;
+  int covered = 0, covered_ols = 0;
+  for (int s = 0; s < seeds; ++s) {
+    const auto u = ar1(n, phi, rng);
+    std::vector<double> y(n);
+    for (std::size_t i = 0; i < n; ++i)
+      y[i] = 2.0 + slope * t[i] + u[i];
+    const auto f = csd::fit_line(t, y);
+    covered += std::fabs(f.slope - slope) < f.slope_err;
+    covered_ols += std::fabs(f.slope - slope) < f.slope_err_ols;
+  }
+  const double cov = double(covered) / seeds, cov_ols = double(covered_ols) / seeds;
+  EXPECT_NEAR(cov, 0.683, 0.05) << "phi " << phi << " n " << n;
+  EXPECT_LT(cov_ols, 0.40) << "phi " << phi;
+}
+
+// N / tau = 105, 128, 100: the regime of a 50-150 time-unit window sampled every 0.05-0.2.
+INSTANTIATE_TEST_SUITE_P(Phi, Ar1Coverage,
+                         ::testing::Values(CoverageCase{0.9, 2000}, CoverageCase{0.95, 5000},
+                                           CoverageCase{0.99, 20000}),
+                         [](const ::testing::TestParamInfo<CoverageCase> &i) {
+                           return "phi" + std::to_string(int(std::lround(i.param.phi * 100))) +
+                                  "_n" + std::to_string(i.param.n);
+                         });
+
+} // namespace

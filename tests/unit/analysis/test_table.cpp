@@ -1,0 +1,104 @@
+// Per-run and per-shape tables: round trips, SI conversion, the Table I layout, bad tables.
+#include "csd/table.h"
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+using csdtest::expect_error;
+using csdtest::TempFile;
+
+namespace {
+csd::RunRow sample(const char *shape, double W, double L, double Q, double dfdt) {
+  csd::RunRow r;
+  r.source = std::string("runs/") + shape + ",1"; // a comma forces CSV quoting
+  r.meta = {shape, W, L, 3};
+  r.tmin = 5;
+  r.tmax = 55.5;
+  r.n = 1000;
+  r.Q = Q;
+  r.Q_err = 0.01 * Q;
+  r.Q_err_ols = 0.001 * Q;
+  r.r_M = 0.999;
+  r.dFdt = -dfdt;
+  r.dFdt_err = 0.2 * dfdt;
+  r.dFdt_err_ols = 0.02 * dfdt;
+  r.r_F = -0.7;
+  r.end_reason = "clog or empty silo: no outflow";
+  return r;
+}
+} // namespace
+
+TEST(Table, CsvRoundTrip) {
+  const std::vector<csd::RunRow> rows = {sample("circle", 6, 3, 20, 3.7),
+                                         sample("none", 6, 0, 25, 0)};
+  std::ostringstream os;
+  csd::write_runs_csv(os, rows, {});
+  TempFile tf(os.str(), ".csv");
+  const auto back = csd::read_runs(tf.path());
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].source, rows[0].source);
+  EXPECT_EQ(back[0].meta.shape, "circle");
+  EXPECT_EQ(back[0].meta.W, 6);
+  EXPECT_EQ(back[0].meta.seed, 3);
+  EXPECT_NEAR(back[0].dFdt, -3.7, 1e-9);
+  EXPECT_NEAR(back[0].dFdt_err, 0.74, 1e-9);
+  EXPECT_NEAR(back[0].Q_mass(), 20 * csd::kGrainMass, 1e-9);
+  EXPECT_EQ(back[0].end_reason, rows[0].end_reason);
+  EXPECT_EQ(back[1].meta.shape, "none");
+}
+
+TEST(Table, JsonRoundTripAndSi) {
+  const auto r = sample("triangle", 4, 2, 10, 1.5);
+  csd::Units si;
+  si.si = true;
+  const auto j = csd::run_json(r, si);
+  // Paper units: d = 6.35 mm, rho = 7950 kg/m^3, g = 9.8 m/s^2 -> sqrt(d/g) = 25.455 ms,
+  // rho d^3 = 2.03559 g.
+  const double tau = std::sqrt(6.35e-3 / 9.8), mass = 7950 * std::pow(6.35e-3, 3);
+  EXPECT_NEAR(tau, 0.025455, 1e-6);
+  EXPECT_NEAR(j["Q_mass"].get<double>(), 10 * csd::kGrainMass * mass / tau, 1e-9);
+  EXPECT_NEAR(j["dFdt"].get<double>(), -1.5 * mass * 9.8 / tau, 1e-9);
+  EXPECT_NEAR(j["W"].get<double>(), 4 * 6.35e-3, 1e-12);
+  EXPECT_EQ(j["unit_dFdt"], "N/s");
+  TempFile si_file(j.dump(), ".json");
+  expect_error<csd::ParseError>([&] { csd::read_runs(si_file.path()); }, {"SI units"});
+  TempFile tf(csd::run_json(r, {}).dump(), ".json");
+  const auto back = csd::read_runs(tf.path());
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_NEAR(back[0].Q, 10, 1e-12);
+}
+
+TEST(Table, ShapeMarkdownFollowsTableI) {
+  std::vector<csd::RunRow> rows;
+  for (double q : {10.0, 20.0, 30.0})
+    rows.push_back(sample("itriangle", 6, 3, q, 0.377 * q * csd::kGrainMass));
+  const auto fits = csd::fit_by_shape(rows);
+  std::ostringstream os;
+  csd::write_shapes_markdown(os, fits);
+  const std::string md = os.str();
+  EXPECT_NE(md.find("| Shape | Experiment (paper) | Simulation (paper) | This work | runs |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| Inverted triangle | 0.355 | 0.377 | 0.377 ± "), std::string::npos) << md;
+  EXPECT_NE(md.find("| Bar (long $10d$ width) | - | 0.373 | - | 0 |"), std::string::npos) << md;
+  const auto j = csd::shapes_json(fits);
+  EXPECT_NEAR(j["itriangle"]["csd"].get<double>(), 0.377, 1e-9);
+  EXPECT_TRUE(j["itriangle"].contains("csd_err"));
+  EXPECT_EQ(j["itriangle"]["runs"].size(), 3u);
+}
+
+TEST(Table, BadTables) {
+  TempFile short_row("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,3\n", ".csv");
+  expect_error<csd::ParseError>([&] { csd::read_runs(short_row.path()); },
+                                {short_row.path() + ":2:", "5 fields", "header 8"});
+  TempFile no_q("source,shape,tmin,tmax\na,circle,1,2\n", ".csv");
+  expect_error<csd::ParseError>([&] { csd::read_runs(no_q.path()); }, {"lacks a field"});
+  TempFile bad_shape("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,square,1,2,3,1,1,1\n",
+                     ".csv");
+  expect_error<csd::InputError>([&] { csd::read_runs(bad_shape.path()); },
+                                {"Unknown shape 'square'"});
+  TempFile nan("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,nan,1,1,1\n", ".csv");
+  expect_error<csd::ParseError>([&] { csd::read_runs(nan.path()); }, {":2:", "not finite"});
+}

@@ -1,0 +1,101 @@
+// Automatic steady window on synthetic discharges with a known start-up, clog and end of the
+// linear load decrease.
+#include "csd/errors.h"
+#include "csd/run.h"
+#include "csd/window.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+// Outflow rate ramps 0 -> q over [0, ramp], is steady after, stops at t_clog; the load
+// decreases at rate k until t_flat, then stays; AR(1) noise of size noise on the force.
+csd::Series discharge(double q, double ramp, double t_clog, double k, double t_flat, double noise,
+                      unsigned seed, double t_end = 100, double dt = 0.05) {
+  csd::Series s;
+  s.source = "synthetic";
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0, noise);
+  double u = 0;
+  for (double t = 0; t <= t_end + 1e-9; t += dt) {
+    const double tt = std::min(t, t_clog);
+    const double n = tt < ramp ? 0.5 * q * tt * tt / ramp : q * (tt - 0.5 * ramp);
+    u = 0.9 * u + g(rng);
+    s.t.push_back(t);
+    s.grains.push_back(std::floor(n));
+    s.M.push_back(std::floor(n) * csd::kGrainMass);
+    s.F.push_back(-k * std::min(t, t_flat) + u);
+    s.lines.push_back(s.t.size());
+  }
+  return s;
+}
+
+} // namespace
+
+TEST(Window, DropsStartupAndStopsAtClog) {
+  const auto s = discharge(10, 5, 60, 2, 1e9, 0.5, 1);
+  const auto w = csd::find_window(s, {});
+  // Bins hold >= 25 grains (2.5 time units at Q = 10): the start is found to within a bin.
+  EXPECT_GT(w.tmin, 2.5);
+  EXPECT_LT(w.tmin, 7.5);
+  EXPECT_TRUE(w.clogged);
+  // The last grain leaves just before t = 60.
+  EXPECT_NEAR(w.tmax, 60, 0.2);
+  const auto r = csd::analyse_span(s, w, {});
+  EXPECT_NEAR(r.flow.slope, 10, 0.05); // floor() of the count: +-1 grain over 50 time units
+}
+
+TEST(Window, EndsWhereTheLoadStopsDecreasing) {
+  const auto s = discharge(10, 2, 1e9, 2, 70, 0.5, 2);
+  const auto w = csd::find_window(s, {});
+  EXPECT_FALSE(w.clogged);
+  EXPECT_NEAR(w.tmax, 70, 1.0);
+  EXPECT_NE(w.end_reason.find("stops being linear"), std::string::npos);
+  const auto r = csd::analyse_span(s, w, {});
+  EXPECT_NEAR(r.force.slope, -2, 3 * r.force.slope_err);
+}
+
+TEST(Window, StraightLoadIsNotCut) {
+  const auto s = discharge(10, 2, 1e9, 2, 1e9, 0.5, 3);
+  const auto w = csd::find_window(s, {});
+  EXPECT_EQ(w.end, s.t.size());
+  EXPECT_EQ(w.end_reason, "end of the data");
+}
+
+TEST(Window, UserWindowWins) {
+  const auto s = discharge(10, 5, 60, 2, 1e9, 0.5, 4);
+  csd::WindowOptions o;
+  o.tmin = 20;
+  o.tmax = 80; // beyond the clog: the user's choice is kept
+  const auto w = csd::find_window(s, o);
+  EXPECT_NEAR(w.tmin, 20, 1e-9);
+  EXPECT_NEAR(w.tmax, 80, 1e-9);
+  EXPECT_FALSE(w.clogged);
+}
+
+TEST(Window, EmptyUserWindow) {
+  const auto s = discharge(10, 5, 60, 2, 1e9, 0.5, 5);
+  csd::WindowOptions o;
+  o.tmin = 200;
+  try {
+    csd::find_window(s, o);
+    FAIL();
+  } catch (const csd::AnalysisError &e) {
+    EXPECT_NE(std::string(e.what()).find("fewer than the 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Window, ClogBeforeAnyWindowHasNoOutflow) {
+  const auto s = discharge(10, 5, 10, 2, 1e9, 0.5, 6);
+  csd::WindowOptions o;
+  o.tmin = 30;
+  try {
+    csd::find_window(s, o);
+    FAIL();
+  } catch (const csd::AnalysisError &e) {
+    EXPECT_NE(std::string(e.what()).find("no grain flows out"), std::string::npos) << e.what();
+  }
+}
