@@ -8,21 +8,22 @@ add_library(silo_shapes STATIC shapes.cpp)
 target_include_directories(silo_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_warnings(silo_shapes)
 
-add_library(silo_styles OBJECT fix_obstacle.cpp fix_outflow.cpp fix_freeze_silo.cpp siloplugin.cpp)
+add_library(silo_styles OBJECT fix_obstacle.cpp fix_outflow.cpp fix_freeze_silo.cpp fix_stability.cpp
+                               siloplugin.cpp)
 target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_lammps_headers(silo_styles)
-target_link_libraries(silo_styles PUBLIC silo_shapes)
+target_link_libraries(silo_styles PUBLIC silo_shapes csd_contact)
 silo_warnings(silo_styles)
 
 # Symbols of LAMMPS are resolved from the executable that loads the plugin: no liblammps here,
 # so one .so serves any LAMMPS of this version and configuration.
 add_library(siloplugin MODULE $<TARGET_OBJECTS:silo_styles>)
 set_target_properties(siloplugin PROPERTIES PREFIX "" SUFFIX ".so")
-target_link_libraries(siloplugin PRIVATE silo_shapes MPI::MPI_CXX)
+target_link_libraries(siloplugin PRIVATE silo_shapes csd_contact MPI::MPI_CXX)
 
 add_executable(lmp_silo lmp_silo.cpp $<TARGET_OBJECTS:silo_styles>)
 silo_lammps_headers(lmp_silo)
-target_link_libraries(lmp_silo PRIVATE silo_shapes LAMMPS::lammps)
+target_link_libraries(lmp_silo PRIVATE silo_shapes csd_contact LAMMPS::lammps)
 silo_warnings(lmp_silo)
 
 install(TARGETS lmp_silo RUNTIME DESTINATION bin)

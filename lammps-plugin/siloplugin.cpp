@@ -13,6 +13,7 @@
 #include "fix_freeze_silo.h"
 #include "fix_obstacle.h"
 #include "fix_outflow.h"
+#include "fix_stability.h"
 
 using namespace LAMMPS_NS;
 
@@ -31,6 +32,7 @@ const FixEntry FIXES[] = {
     {"obstacle", "frozen-grain obstacle or floor that reports its force",
      &fix_creator<FixObstacle>},
     {"outflow", "counts grains through an exit once each", &fix_creator<FixOutflow>},
+    {"stability", "time-step and blow-up guard of granular contacts", &fix_creator<FixStability>},
     {"freeze/silo", "marks the frozen group for granular pair styles (internal)",
      &fix_creator<FixFreezeSilo>},
 };

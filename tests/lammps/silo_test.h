@@ -13,7 +13,7 @@ class LAMMPS;
 namespace silotest {
 
 constexpr double PI = 3.14159265358979323846;
-constexpr double GRAIN_MASS = PI / 6.0;    // unit-diameter, unit-density sphere (mass)
+constexpr double GRAIN_MASS = PI / 6.0; // unit-diameter, unit-density sphere (mass)
 
 // A LAMMPS instance on MPI_COMM_WORLD, silent, with the SiloCSD styles registered.
 class Lammps {
@@ -22,9 +22,9 @@ class Lammps {
   ~Lammps();
   Lammps(const Lammps &) = delete;
   Lammps &operator=(const Lammps &) = delete;
-  void cmd(const std::string &lines);    // one or more input lines
-  double fix_vector(const std::string &fix, int i);    // 0-based element of a global vector
-  double variable(const std::string &name);             // an equal-style variable
+  void cmd(const std::string &lines);               // one or more input lines
+  double fix_vector(const std::string &fix, int i); // 0-based element of a global vector
+  double variable(const std::string &name);         // an equal-style variable
   // per-atom vector of a fix, indexed by atom tag (NaN for tags not present)
   std::vector<double> fix_peratom_by_tag(const std::string &fix);
   LAMMPS_NS::LAMMPS *lmp;
@@ -48,6 +48,6 @@ Result run_lmp_silo(const std::string &script, int nprocs = 0);
 // mpirun with the options a root user in a container needs.
 std::string mpirun(int nprocs);
 
-}    // namespace silotest
+} // namespace silotest
 
 #endif

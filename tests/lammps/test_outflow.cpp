@@ -14,34 +14,32 @@ using namespace silotest;
 
 namespace {
 
-constexpr double DT = 1e-3;    // time step (time)
-const std::vector<double> HEIGHTS = {3.0, 5.3, 7.1, 9.9, 12.4};    // start heights (length)
+constexpr double DT = 1e-3;                                     // time step (time)
+const std::vector<double> HEIGHTS = {3.0, 5.3, 7.1, 9.9, 12.4}; // start heights (length)
 
 // Velocity Verlet is exact under constant gravity: y_n = y0 - g dt^2 n^2 / 2, so the first step
 // with y_n < 0 is floor(sqrt(2 y0 / g) / dt) + 1.
-long crossing_step(double y0)
-{
+long crossing_step(double y0) {
   return static_cast<long>(std::floor(std::sqrt(2.0 * y0) / DT)) + 1;
 }
 
 // A floor with a 6 d exit at y = 0 and grains at rest in a column above the exit's centre,
 // 2 d apart or more: they fall with the same velocity, so they never touch.
-void drop_scene(Lammps &l, const std::string &outflow_args)
-{
+void drop_scene(Lammps &l, const std::string &outflow_args) {
   l.cmd(silo_header(34.0, -40.0, 20.0));
   l.cmd("group floor empty");
   l.cmd("fix floor floor obstacle floor 0 6 type 2");
-  for (double y : HEIGHTS) l.cmd("create_atoms 1 single 17 " + std::to_string(y) + " 0");
+  for (double y : HEIGHTS)
+    l.cmd("create_atoms 1 single 17 " + std::to_string(y) + " 0");
   l.cmd("group flow subtract all silo_frozen");
   l.cmd("fix nve flow nve/sphere\nfix grav flow gravity 1.0 vector 0 -1 0\nfix 2d all enforce2d");
   l.cmd("fix out flow outflow 0 " + outflow_args);
   l.cmd("timestep " + std::to_string(DT));
 }
 
-}    // namespace
+} // namespace
 
-TEST(FixOutflow, FreeFallCountsEveryGrainAtItsCrossingStep)
-{
+TEST(FixOutflow, FreeFallCountsEveryGrainAtItsCrossingStep) {
   Lammps l;
   drop_scene(l, "");
   l.cmd("run " + std::to_string(crossing_step(HEIGHTS.back()) + 10));
@@ -49,18 +47,19 @@ TEST(FixOutflow, FreeFallCountsEveryGrainAtItsCrossingStep)
   EXPECT_DOUBLE_EQ(l.fix_vector("out", 1), 5.0 * GRAIN_MASS);
   EXPECT_EQ(l.fix_vector("out", 2), 0.0);
   const auto step = l.fix_peratom_by_tag("out");
-  for (size_t k = 0; k < HEIGHTS.size(); ++k)    // tags 1..28 are the floor's grains
+  for (size_t k = 0; k < HEIGHTS.size(); ++k) // tags 1..28 are the floor's grains
     EXPECT_EQ(step[29 + k], static_cast<double>(crossing_step(HEIGHTS[k]))) << "grain " << k;
-  for (int tag = 1; tag <= 28; ++tag) EXPECT_EQ(step[tag], -1.0);    // floor: not in the group
+  for (int tag = 1; tag <= 28; ++tag)
+    EXPECT_EQ(step[tag], -1.0); // floor: not in the group
 }
 
-TEST(FixOutflow, DeleteRemovesGrainsButKeepsTheCount)
-{
+TEST(FixOutflow, DeleteRemovesGrainsButKeepsTheCount) {
   Lammps l;
   drop_scene(l, "delete 1.0");
   // step by step around each crossing: the count goes up by one exactly at the crossing step
   std::vector<long> steps;
-  for (double y : HEIGHTS) steps.push_back(crossing_step(y));
+  for (double y : HEIGHTS)
+    steps.push_back(crossing_step(y));
   for (size_t k = 0; k < steps.size(); ++k) {
     l.cmd("run " + std::to_string(steps[k] - 1) + " upto");
     EXPECT_EQ(l.fix_vector("out", 0), static_cast<double>(k)) << "before grain " << k;
@@ -75,8 +74,7 @@ TEST(FixOutflow, DeleteRemovesGrainsButKeepsTheCount)
   EXPECT_EQ(l.lmp->atom->natoms, 28);
 }
 
-TEST(FixOutflow, XrangeCountsOnlyCrossingsInsideIt)
-{
+TEST(FixOutflow, XrangeCountsOnlyCrossingsInsideIt) {
   Lammps l;
   drop_scene(l, "xrange 10 12");
   l.cmd("run " + std::to_string(crossing_step(HEIGHTS.back()) + 10));

@@ -14,7 +14,7 @@ namespace {
 
 struct BadInput {
   const char *what;
-  const char *lines;    // after the header, with an empty group obs defined
+  const char *lines; // after the header, with an empty group obs defined
   const char *message;
 };
 
@@ -22,7 +22,8 @@ const BadInput BAD[] = {
     {"unknown shape", "fix o obs obstacle blob 17 5 8 type 2",
      "fix obstacle: unknown shape 'blob' (use circle, ellipse, triangle, itriangle, bar, "
      "polygon or floor)"},
-    {"missing type", "fix o obs obstacle circle 17 5 8", "fix obstacle: missing required keyword 'type'"},
+    {"missing type", "fix o obs obstacle circle 17 5 8",
+     "fix obstacle: missing required keyword 'type'"},
     {"negative width", "fix o obs obstacle circle 17 5 -8 type 2",
      "fix obstacle: circle: width must be positive"},
     {"too few args", "fix o obs obstacle ellipse 17 5 8 type 2",
@@ -48,7 +49,8 @@ const BadInput BAD[] = {
      "fix obstacle: fix fr is a fix freeze"},
     {"outflow without yexit", "fix out all outflow", "fix outflow: missing yexit"},
     {"outflow bad xrange", "fix out all outflow 0 xrange 5 1", "fix outflow: xrange needs x1 < x2"},
-    {"outflow bad keyword", "fix out all outflow 0 speed 2", "fix outflow: unknown keyword 'speed'"},
+    {"outflow bad keyword", "fix out all outflow 0 speed 2",
+     "fix outflow: unknown keyword 'speed'"},
 };
 
 // A deterministic flowing scene: grains below a bar drain through the exit at once, grains
@@ -66,21 +68,19 @@ const char *MOTION =
     "thermo_modify format float %.15g\n"
     "thermo 1000\n";
 
-std::string flowing_scene(const std::string &tail)
-{
+std::string flowing_scene(const std::string &tail) {
   return silo_header() + "group floor empty\ngroup obs empty\n" + OBSTACLES +
-      "lattice sq 0.8\n"
-      "region below block 1 33 1 11 -0.5 0.5 units box\n"
-      "region above block 1 33 13.6 24 -0.5 0.5 units box\n"
-      "create_atoms 1 region below\n"
-      "create_atoms 1 region above\n"
-      "group flow subtract all silo_frozen\n" +
-      MOTION + tail;
+         "lattice sq 0.8\n"
+         "region below block 1 33 1 11 -0.5 0.5 units box\n"
+         "region above block 1 33 13.6 24 -0.5 0.5 units box\n"
+         "create_atoms 1 region below\n"
+         "create_atoms 1 region above\n"
+         "group flow subtract all silo_frozen\n" +
+         MOTION + tail;
 }
 
 // Thermo rows (step, values...) from a LAMMPS screen output.
-std::vector<std::vector<double>> thermo_rows(const std::string &out)
-{
+std::vector<std::vector<double>> thermo_rows(const std::string &out) {
   std::vector<std::vector<double>> rows;
   std::istringstream in(out);
   std::string line;
@@ -95,16 +95,16 @@ std::vector<std::vector<double>> thermo_rows(const std::string &out)
     std::istringstream ls(line);
     std::vector<double> row;
     double v;
-    while (ls >> v) row.push_back(v);
+    while (ls >> v)
+      row.push_back(v);
     if (row.size() == 7) rows.push_back(row);
   }
   return rows;
 }
 
-}    // namespace
+} // namespace
 
-TEST(Errors, EveryBadArgumentNamesTheProblem)
-{
+TEST(Errors, EveryBadArgumentNamesTheProblem) {
   for (const auto &bad : BAD) {
     const Result r = run_lmp_silo(silo_header() + "group obs empty\n" + bad.lines + "\n");
     EXPECT_NE(r.status, 0) << bad.what;
@@ -114,8 +114,7 @@ TEST(Errors, EveryBadArgumentNamesTheProblem)
   }
 }
 
-TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce)
-{
+TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce) {
   const std::string scene = flowing_scene("run 10000\n");
   const Result one = run_lmp_silo(scene, 1);
   const Result two = run_lmp_silo(scene, 2);
@@ -129,28 +128,27 @@ TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce)
   for (size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k][1], b[k][1]) << "count at step " << a[k][0];
     EXPECT_EQ(a[k][2], b[k][2]) << "mass at step " << a[k][0];
-    for (int c = 3; c <= 5; ++c)    // summation order differs between rank counts
+    for (int c = 3; c <= 5; ++c) // summation order differs between rank counts
       EXPECT_NEAR(a[k][c], b[k][c], 1e-9 * (1.0 + std::fabs(a[k][c]))) << "step " << a[k][0];
     EXPECT_EQ(a[k][6], b[k][6]) << "contacts at step " << a[k][0];
   }
 }
 
-TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart)
-{
+TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   const std::string dir = write_temp("keep", "");
   const std::string d = dir.substr(0, dir.rfind('/'));
-  const Result whole = run_lmp_silo(flowing_scene("run 10000\nwrite_restart " + d +
-                                                  "/half.restart\nrun 5000\n"));
+  const Result whole =
+      run_lmp_silo(flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n"));
   ASSERT_EQ(whole.status, 0) << whole.output;
   // the continuation: same styles re-issued after read_restart, as a user would
-  const std::string cont = "read_restart " + d + "/half.restart\n" + silo_pair() + OBSTACLES +
-      MOTION + "run 5000\n";
+  const std::string cont =
+      "read_restart " + d + "/half.restart\n" + silo_pair() + OBSTACLES + MOTION + "run 5000\n";
   const Result rest = run_lmp_silo(cont);
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_NE(rest.output.find("group obs already holds 19 grains; building none"),
             std::string::npos);
   const auto a = thermo_rows(whole.output), b = thermo_rows(rest.output);
-  ASSERT_EQ(a.size(), 11u + 6u);    // two runs: 0..10000 and 10000..15000
+  ASSERT_EQ(a.size(), 11u + 6u); // two runs: 0..10000 and 10000..15000
   ASSERT_EQ(b.size(), 6u);
   EXPECT_GT(a[10][1], 0.0) << "nothing counted before the restart: the test would not test it";
   for (size_t k = 0; k < b.size(); ++k) {
@@ -163,12 +161,11 @@ TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart)
   }
 }
 
-TEST(Plugin, LoadsIntoLammpsWithThePluginPackage)
-{
+TEST(Plugin, LoadsIntoLammpsWithThePluginPackage) {
   if (std::string(SILO_PLUGIN_LMP).empty())
     GTEST_SKIP() << "no LAMMPS with PLUGIN given (configure with -DSILO_PLUGIN_LMP=...)";
   const std::string in = write_temp("in.plugin", std::string("plugin load ") + SILO_PLUGIN_SO +
-                                        "\n" + flowing_scene("run 5000\n"));
+                                                     "\n" + flowing_scene("run 5000\n"));
   const std::string dir = in.substr(0, in.rfind('/'));
   const Result r = run("cd " + dir + " && " + SILO_PLUGIN_LMP + " -nocite -in " + in);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -180,5 +177,6 @@ TEST(Plugin, LoadsIntoLammpsWithThePluginPackage)
   ASSERT_EQ(a.size(), 6u);
   ASSERT_EQ(b.size(), a.size());
   for (size_t k = 0; k < a.size(); ++k)
-    for (int c = 1; c <= 6; ++c) EXPECT_EQ(a[k][c], b[k][c]) << "step " << a[k][0];
+    for (int c = 1; c <= 6; ++c)
+      EXPECT_EQ(a[k][c], b[k][c]) << "step " << a[k][0];
 }

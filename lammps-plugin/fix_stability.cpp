@@ -1,0 +1,307 @@
+/* ----------------------------------------------------------------------
+   SiloCSD: fix stability
+
+   At init, reads the contact parameters of the granular pair style and of
+   every fix wall/gran, computes the contact duration and restitution of
+   each kind of contact (grain-grain, grain-frozen grain, grain-wall) with
+   the same formulas as `csd stability`, prints them, warns when the time
+   step exceeds t_c / warn_divisor and stops past t_c / fail_divisor. Every
+   N steps it measures the largest overlap and the largest speed, and
+   stops with the likely cause instead of letting the run write garbage.
+------------------------------------------------------------------------- */
+
+#include "fix_stability.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "math_const.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "pair.h"
+#include "update.h"
+
+#include "GRANULAR/fix_wall_gran.h"
+#include "GRANULAR/pair_gran_hooke_history.h"
+
+#include "csd/stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+// Read-only access to the contact parameters that LAMMPS keeps protected: a pointer to member
+// named through a derived class is a pointer to the base's member, legal to apply to the base.
+struct PairParams : PairGranHookeHistory {
+  static double kn_of(PairGranHookeHistory *p) { return p->*(&PairParams::kn); }
+  static double gamman_of(PairGranHookeHistory *p) { return p->*(&PairParams::gamman); }
+};
+struct WallParams : FixWallGran {
+  static double kn_of(FixWallGran *w) { return w->*(&WallParams::kn); }
+  static double gamman_of(FixWallGran *w) { return w->*(&WallParams::gamman); }
+  static int style_of(FixWallGran *w) { return w->*(&WallParams::pairstyle); }
+};
+
+const char *model_name(csd::ContactModel m) {
+  return m == csd::ContactModel::Hertz ? "Hertz" : "Hooke";
+}
+
+} // namespace
+
+/* ---------------------------------------------------------------------- */
+// Parse keywords; the defaults are justified in docs/stability.md.
+
+FixStability::FixStability(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), vimpact(-1.0), max_overlap(0.1), max_speed(-1.0),
+      warn_divisor(csd::kDtWarnDivisor), fail_divisor(csd::kDtFailDivisor), tcontact(0.0),
+      restitution(1.0), dt_max(0.0), overlap_seen(0.0), speed_seen(0.0) {
+  nevery = 1000;
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "fix stability: keyword {} needs a value", kw);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (kw == "every") {
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nevery <= 0) error->all(FLERR, "fix stability: every must be a positive step count");
+    } else if (kw == "v") {
+      if (!(value > 0.0)) error->all(FLERR, "fix stability: impact speed v must be positive");
+      vimpact = value;
+    } else if (kw == "overlap") {
+      if (!(value > 0.0)) error->all(FLERR, "fix stability: overlap must be positive");
+      max_overlap = value;
+    } else if (kw == "vmax") {
+      if (!(value > 0.0)) error->all(FLERR, "fix stability: vmax must be positive");
+      max_speed = value;
+    } else if (kw == "warn") {
+      if (!(value > 1.0)) error->all(FLERR, "fix stability: warn (steps per contact) must be > 1");
+      warn_divisor = value;
+    } else if (kw == "stop") {
+      if (!(value > 1.0)) error->all(FLERR, "fix stability: stop (steps per contact) must be > 1");
+      fail_divisor = value;
+    } else
+      error->all(FLERR, "fix stability: unknown keyword '{}'", kw);
+    iarg += 2;
+  }
+  if (fail_divisor > warn_divisor)
+    error->all(FLERR, "fix stability: stop ({}) must not exceed warn ({}) steps per contact",
+               fail_divisor, warn_divisor);
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "fix stability: requires atom_style sphere (radius, rmass)");
+
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixStability::setmask() {
+  return END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+// Contact durations of every kind of contact in the run, and the verdict on the time step.
+
+void FixStability::init() {
+  auto pair = dynamic_cast<PairGranHookeHistory *>(force->pair);
+  if (!pair || !force->pair_match("^gran/h", 0))
+    error->all(FLERR,
+               "fix stability: needs pair_style gran/hooke, gran/hooke/history or "
+               "gran/hertz/history (found {})",
+               force->pair_style ? force->pair_style : "none");
+  const auto model =
+      force->pair_match("^gran/hertz", 0) ? csd::ContactModel::Hertz : csd::ContactModel::Hooke;
+
+  // the grains of the group: smallest mass and radius give the shortest contacts
+  double mlo = 1e300, rlo = 1e300;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) {
+      mlo = std::min(mlo, atom->rmass[i]);
+      rlo = std::min(rlo, atom->radius[i]);
+    }
+  double both[2] = {mlo, rlo}, all[2];
+  MPI_Allreduce(both, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (all[0] > 1e299) {
+    // no grains yet (e.g. before fix pour inserts them): the unit grain of the paper's units
+    all[0] = MathConst::MY_PI / 6.0;
+    all[1] = 0.5;
+  }
+
+  // impact speed: given, or free fall over the box height
+  double v = vimpact;
+  if (v <= 0.0) {
+    double g = 1.0;
+    const int igrav = modify->find_fix_by_style("^gravity");
+    if (igrav >= 0) {
+      int dim;
+      auto gvec = static_cast<double *>(modify->fix[igrav]->extract("gvec", dim));
+      const double gmag =
+          gvec ? std::sqrt(gvec[0] * gvec[0] + gvec[1] * gvec[1] + gvec[2] * gvec[2]) : 0.0;
+      if (gmag > 0.0) g = gmag;
+    }
+    v = std::sqrt(2.0 * g * (domain->boxhi[1] - domain->boxlo[1]));
+  }
+  if (max_speed <= 0.0) max_speed = 3.0 * v;
+
+  struct Kind {
+    const char *name;
+    csd::ContactModel model;
+    double kn, gamman;
+    csd::Partner partner;
+  };
+  std::vector<Kind> kinds = {{"grain-grain", model, PairParams::kn_of(pair),
+                              PairParams::gamman_of(pair), csd::Partner::Grain},
+                             {"grain-frozen grain", model, PairParams::kn_of(pair),
+                              PairParams::gamman_of(pair), csd::Partner::FrozenGrain}};
+  for (int i = 0; i < modify->nfix; i++) {
+    auto wall = dynamic_cast<FixWallGran *>(modify->fix[i]);
+    if (!wall) continue;
+    const int style = WallParams::style_of(wall);
+    if (style == FixWallGran::GRANULAR) {
+      if (comm->me == 0)
+        error->warning(FLERR, "fix stability: wall {} uses the granular model; not checked",
+                       wall->id);
+      continue;
+    }
+    kinds.push_back(
+        {"grain-wall",
+         style == FixWallGran::HERTZ_HISTORY ? csd::ContactModel::Hertz : csd::ContactModel::Hooke,
+         WallParams::kn_of(wall), WallParams::gamman_of(wall), csd::Partner::Wall});
+  }
+
+  tcontact = 1e300;
+  std::string report;
+  for (const Kind &k : kinds) {
+    csd::ContactInput in;
+    in.model = k.model;
+    in.kn = k.kn;
+    in.gamma_n = k.gamman;
+    in.mass = all[0];
+    in.radius = all[1];
+    in.partner = k.partner;
+    in.v = v;
+    in.warn_divisor = warn_divisor;
+    in.fail_divisor = fail_divisor;
+    csd::ContactResult r;
+    try {
+      r = csd::contact(in);
+    } catch (std::exception &e) {
+      error->all(FLERR, "fix stability: {} contact ({} kn = {}, gamma_n = {}): {}", k.name,
+                 model_name(k.model), k.kn, k.gamman, e.what());
+    }
+    report += fmt::format("  {:<18s} {} kn = {:.6g} gamma_n = {:.6g}: t_c = {:.6g}, e = {:.4f}, "
+                          "largest overlap {:.3g} d\n",
+                          k.name, model_name(k.model), k.kn, k.gamman, r.contact_time,
+                          r.restitution, r.delta_max / (2.0 * all[1]));
+    if (r.contact_time < tcontact) {
+      tcontact = r.contact_time;
+      restitution = r.restitution;
+    }
+  }
+  dt_max = tcontact / warn_divisor;
+  const double dt = update->dt;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "fix stability {}: impact speed {:.6g}, grain mass {:.6g}, radius {:.6g}\n{}"
+                   "  dt = {:.6g} = t_c / {:.4g}; recommended dt <= t_c / {:g} = {:.6g}, "
+                   "refused above t_c / {:g} = {:.6g}\n",
+                   id, v, all[0], all[1], report, dt, tcontact / dt, warn_divisor, dt_max,
+                   fail_divisor, tcontact / fail_divisor);
+  if (dt > tcontact / fail_divisor)
+    error->all(FLERR,
+               "fix stability: time step {} is larger than t_c / {:g} = {:.6g} (contact time "
+               "t_c = {:.6g}): collisions are not resolved; reduce the time step below {:.6g}",
+               dt, fail_divisor, tcontact / fail_divisor, tcontact, dt_max);
+  if (dt > dt_max && comm->me == 0)
+    error->warning(
+        FLERR,
+        "fix stability: time step {} is larger than the recommended t_c / {:g} = {:.6g}; "
+        "contact forces lose accuracy",
+        dt, warn_divisor, dt_max);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixStability::setup(int /*vflag*/) {
+  check(true);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixStability::end_of_step() {
+  check(false);
+}
+
+/* ---------------------------------------------------------------------- */
+// Largest overlap over the pair list and largest speed of the group; stop on either bound.
+
+void FixStability::check(bool setup_step) {
+  double **x = atom->x, **v = atom->v;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  double local[2] = {0.0, 0.0}; // overlap / diameter, speed
+  NeighList *list = force->pair->list;
+  if (list) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rsum = radius[i] + radius[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= rsum * rsum) continue;
+        const double d = 2.0 * std::min(radius[i], radius[j]);
+        local[0] = std::max(local[0], (rsum - std::sqrt(r2)) / d);
+      }
+    }
+  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      local[1] =
+          std::max(local[1], std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]));
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  overlap_seen = global[0];
+  speed_seen = global[1];
+  if (!std::isfinite(overlap_seen) || !std::isfinite(speed_seen))
+    error->all(FLERR,
+               "fix stability: a position or velocity is NaN or infinite at step {}: the run has "
+               "blown up; reduce the time step (dt/t_c = {:.3g})",
+               update->ntimestep, update->dt / tcontact);
+  if (overlap_seen > max_overlap)
+    error->all(FLERR,
+               "fix stability: largest overlap {:.4g} d at step {} exceeds {:.4g} d: the time step "
+               "{} is too large for kn (t_c = {:.6g}, dt/t_c = {:.3g}) or grains were created "
+               "overlapping{}",
+               overlap_seen, update->ntimestep, max_overlap, update->dt, tcontact,
+               update->dt / tcontact, setup_step ? " (this is the setup step)" : "");
+  if (speed_seen > max_speed)
+    error->all(FLERR,
+               "fix stability: largest grain speed {:.4g} at step {} exceeds {:.4g}: a grain was "
+               "shot out by an overlap (time step too large for kn: dt/t_c = {:.3g}) or a force "
+               "is wrong",
+               speed_seen, update->ntimestep, max_speed, update->dt / tcontact);
+}
+
+/* ----------------------------------------------------------------------
+   [0] t_c, [1] recommended dt_max, [2] restitution, [3] largest overlap / d
+   at the last check, [4] largest speed at the last check, [5] dt / t_c
+------------------------------------------------------------------------- */
+
+double FixStability::compute_vector(int n) {
+  const double values[6] = {tcontact,     dt_max,     restitution,
+                            overlap_seen, speed_seen, update->dt / tcontact};
+  return values[n];
+}

@@ -1,0 +1,209 @@
+// Stiff and extreme contacts: head-on collisions against the Hertz analytic contact time and
+// energy, the damped restitution and its speed dependence against the model's own ODE, a grain
+// at rest in the hollow of the floor against static Hertz, and fix stability's verdicts.
+#include "silo_test.h"
+
+#include "atom.h"
+#include "lammps.h"
+
+#include "csd/stability.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace silotest;
+
+namespace {
+
+std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+struct Collision {
+  double contact_time; // from first to last overlapping instant (time)
+  double restitution;  // separation speed / approach speed
+  double ke_ratio;     // kinetic energy after / before
+};
+
+// Two unit grains meet head-on at relative speed v; dt = t_c / steps, t_c from the model.
+Collision head_on(double kn, double gamma_n, double v, double steps) {
+  csd::ContactInput in;
+  in.kn = kn;
+  in.gamma_n = gamma_n;
+  in.v = v;
+  const double tc = csd::contact(in).contact_time;
+  const double dt = tc / steps;
+  Lammps l;
+  l.cmd("units lj\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
+        "comm_modify vel yes\nregion box block 0 20 0 10 -0.5 0.5\ncreate_box 1 box\n"
+        "create_atoms 1 single 9.5 5 0\ncreate_atoms 1 single 10.5000000001 5 0");
+  l.cmd("pair_style gran/hertz/history " + num(kn) + " NULL " + num(gamma_n) +
+        " NULL 0.0 0\npair_coeff * *\nneighbor 0.3 bin");
+  l.cmd("set atom 1 vx " + num(0.5 * v) + "\nset atom 2 vx " + num(-0.5 * v));
+  l.cmd("fix nve all nve/sphere\nfix 2d all enforce2d\ntimestep " + num(dt));
+  auto *atom = l.lmp->atom;
+  auto gap = [&] {
+    const int i = atom->map(1), j = atom->map(2);
+    return std::fabs(atom->x[j][0] - atom->x[i][0]) - 1.0;
+  };
+  double t_in = -1, t_out = -1, prev = gap();
+  l.cmd("run 0");
+  for (int n = 1; n < 4 * steps && t_out < 0; ++n) {
+    l.cmd("run 1 pre no post no");
+    const double g = gap();
+    // the gap changes linearly at the contact's edges: interpolate the crossing instants
+    if (t_in < 0 && g < 0) t_in = (n - 1 + prev / (prev - g)) * dt;
+    if (t_in >= 0 && g >= 0 && prev < 0) t_out = (n - 1 + prev / (prev - g)) * dt;
+    prev = g;
+  }
+  const int i = atom->map(1), j = atom->map(2);
+  const double vrel = atom->v[i][0] - atom->v[j][0];
+  const double m = atom->rmass[i];
+  const double ke = 0.5 * m * (std::pow(atom->v[i][0], 2) + std::pow(atom->v[j][0], 2));
+  return {t_out - t_in, std::fabs(vrel) / v, ke / (0.25 * m * v * v)};
+}
+
+// t_c of the undamped Hertz contact of two unit grains: 3.2180655 (meff^2 / (K^2 v))^(1/5),
+// meff = m/2, K = kn sqrt(R_eff), R_eff = 1/4.
+double hertz_contact_time(double kn, double v) {
+  const double meff = GRAIN_MASS / 2, K = kn * std::sqrt(0.25);
+  return 3.2180655 * std::pow(meff * meff / (K * K * v), 0.2);
+}
+
+} // namespace
+
+TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffness) {
+  const Collision c = head_on(2e8, 0.0, 1.0, 200);
+  std::printf("kn=2e8: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n",
+              c.contact_time / hertz_contact_time(2e8, 1.0), c.ke_ratio - 1);
+  EXPECT_NEAR(c.contact_time / hertz_contact_time(2e8, 1.0), 1.0, 0.01);
+  EXPECT_NEAR(c.ke_ratio, 1.0, 1e-6);
+}
+
+TEST(Collision, UndampedHertzContactTimeAndEnergyHundredTimesStiffer) {
+  const Collision c = head_on(2e10, 0.0, 1.0, 200);
+  std::printf("kn=2e10: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n",
+              c.contact_time / hertz_contact_time(2e10, 1.0), c.ke_ratio - 1);
+  EXPECT_NEAR(c.contact_time / hertz_contact_time(2e10, 1.0), 1.0, 0.01);
+  EXPECT_NEAR(c.ke_ratio, 1.0, 1e-6);
+}
+
+TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
+  // the paper's kn = 2e8, gamma_n = 1e4: e ~ 0.96 at v = 1, lower at higher speed
+  double previous = 1.0;
+  for (const double v : {0.25, 1.0, 4.0}) {
+    csd::ContactInput in;
+    in.kn = 2e8;
+    in.gamma_n = 1e4;
+    in.v = v;
+    const double e_model = csd::contact(in).restitution;
+    const Collision c = head_on(2e8, 1e4, v, 200);
+    std::printf("kn=2e8 gamma_n=1e4 v=%g: e = %.5f (model %.5f)\n", v, c.restitution, e_model);
+    EXPECT_NEAR(c.restitution, e_model, 0.01 * e_model) << "v = " << v;
+    EXPECT_LT(c.restitution, previous) << "v = " << v;
+    previous = c.restitution;
+  }
+}
+
+TEST(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
+  Lammps l;
+  l.cmd(silo_header());
+  // frictionless, so the two contacts carry the weight along their normals alone
+  l.cmd("pair_style gran/hertz/history 2e5 NULL 158 NULL 0.0 1\npair_coeff * *");
+  l.cmd("group floor empty\nfix floor floor obstacle floor 0 0 type 2"); // closed floor
+  l.cmd("create_atoms 1 single 17 0.87 0\ngroup flow subtract all silo_frozen");
+  l.cmd("fix nve flow nve/sphere\nfix grav flow gravity 1.0 vector 0 -1 0\nfix 2d all enforce2d");
+  l.cmd("timestep 1e-4\nrun 300000");
+  // two contacts at angle theta from the vertical carry N = m g / (2 cos theta) each, with
+  // N = kn sqrt(1/4) delta^(3/2); the centre distance is 1 - delta: solve by fixed point.
+  double delta = 0.0, y = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    y = std::sqrt(std::pow(1.0 - delta, 2) - 0.25);
+    const double N = GRAIN_MASS / (2.0 * y / (1.0 - delta));
+    delta = std::pow(N / (2e5 * 0.5), 2.0 / 3.0);
+  }
+  double ysim = 0.0;
+  for (int i = 0; i < l.lmp->atom->nlocal; i++)
+    if (l.lmp->atom->type[i] == 1) ysim = l.lmp->atom->x[i][1];
+  const double sink_model = std::sqrt(0.75) - y, sink_sim = std::sqrt(0.75) - ysim;
+  std::printf("grain in the floor's hollow: sinks %.6e, static Hertz %.6e\n", sink_sim, sink_model);
+  EXPECT_NEAR(sink_sim / sink_model, 1.0, 1e-3);
+  EXPECT_NEAR(l.fix_vector("floor", 1), -GRAIN_MASS, 1e-6 * GRAIN_MASS);
+}
+
+namespace {
+
+// A pile settling on a closed floor, guarded by fix stability; the time step is a multiple of
+// the guard's recommended limit t_c / warn_divisor, computed with the same formulas.
+std::string guarded_pile(double dt_over_limit, const std::string &extra) {
+  // impact speed the guard assumes: free fall over the box height (60 d), g = 1
+  csd::ContactInput in;
+  in.kn = 2e5;
+  in.gamma_n = 158;
+  in.v = std::sqrt(2.0 * 60.0);
+  double tc = 1e300;
+  for (auto p : {csd::Partner::Grain, csd::Partner::FrozenGrain, csd::Partner::Wall}) {
+    in.partner = p;
+    tc = std::min(tc, csd::contact(in).contact_time);
+  }
+  const double dt = dt_over_limit * tc / csd::kDtWarnDivisor;
+  return silo_header() + "group floor empty\nfix floor floor obstacle floor 0 0 type 2\n" +
+         "lattice sq 0.8\nregion fill block 1 33 1 8 -0.5 0.5 units box\ncreate_atoms 1 region "
+         "fill\n"
+         "group flow subtract all silo_frozen\n"
+         "fix nve flow nve/sphere\nfix grav flow gravity 1.0 vector 0 -1 0\n"
+         "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
+         "fix 2d all enforce2d\n" +
+         extra + "\ntimestep " + num(dt) +
+         "\nthermo_style custom step ke f_stab[1] f_stab[2] f_stab[4] f_stab[5] f_stab[6]\n"
+         "thermo 10000\nthermo_modify format float %.10g\n";
+}
+
+} // namespace
+
+TEST(Guard, HalfTheLimitRunsLongWithoutComplaint) {
+  const Result r =
+      run_lmp_silo(guarded_pile(0.5, "fix stab flow stability every 1000") + "run 100000\n");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("WARNING: fix stability"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("recommended dt <= t_c / 50"), std::string::npos);
+  EXPECT_EQ(r.output.find("nan"), std::string::npos);
+}
+
+TEST(Guard, FiveTimesTheLimitIsRefusedWithTheNumbers) {
+  const Result r = run_lmp_silo(guarded_pile(5.0, "fix stab flow stability") + "run 1000\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: time step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("collisions are not resolved; reduce the time step below"),
+            std::string::npos);
+}
+
+TEST(Guard, TwiceTheLimitWarns) {
+  const Result r = run_lmp_silo(guarded_pile(2.0, "fix stab flow stability") + "run 100\n");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("WARNING: fix stability: time step"), std::string::npos) << r.output;
+}
+
+TEST(Guard, OverlappingGrainsStopTheRunAtSetup) {
+  const Result r = run_lmp_silo(guarded_pile(0.5, "create_atoms 1 single 17 20 0 units box\n"
+                                                  "create_atoms 1 single 17.7 20 0 units box\n"
+                                                  "group flow2 type 1\nfix stab flow2 stability") +
+                                "run 100\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: largest overlap 0.3 d at step 0 exceeds 0.1 d"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Guard, AGrainFasterThanVmaxStopsTheRun) {
+  const Result r = run_lmp_silo(
+      // the settling pile reaches 1.6 sqrt(g d) in its first time units
+      guarded_pile(0.5, "fix stab flow stability every 100 vmax 1") + "run 100000\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: largest grain speed"), std::string::npos)
+      << r.output;
+}
