@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Silo benchmark (issue 7): the paper's scene (circle, W = 6 d, L = 6.3 d, 1900 grains,
+# kn = 2e8) run for a fixed number of discharge steps from one settled restart file, as the
+# plugin scene (A, lmp_silo) and as a stock-LAMMPS scene (B, Debian's lmp), alternating
+# A B A B; then the plugin scene on 1 and 2 MPI ranks and two scenes as two partitions, and a
+# perf profile of A for the plugin fixes' share. Writes docs/results/performance.json.
+#   tests/benchmarks/silo/run.sh [BUILD_DIR]        env: STEPS (default 40000), REPS (2)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../../.." && pwd)
+build=${1:-$top/build}
+steps=${STEPS:-40000}
+reps=${REPS:-2}
+cache=${SILOCSD_CACHE:-$HOME/.cache/silocsd}/bench
+mkdir -p "$cache"
+work=$(mktemp -d /tmp/silobench.XXXXXX)
+lmp_silo=$build/lammps-plugin/lmp_silo
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_plm_rsh_agent=/bin/false
+
+# the settled restart: inputs/in.silo at kn = 2e8, stopped after its first discharge chunk
+restart=$(ls "$cache"/scene.restart.* 2>/dev/null | grep -v vars | head -n 1 || true)
+if [[ -z $restart ]]; then
+  echo "bench: making the settled kn = 2e8 restart in $cache (pour and settle: about 20 minutes)" >&2
+  (cd "$cache" && "$lmp_silo" -in "$top/inputs/in.silo" -var shape circle -var W 6 -var L 6.3 \
+    -var seed 1 -var kn 2e8 -var tstop 0 -var out scene -screen none -nocite)
+  restart=$(ls "$cache"/scene.restart.* | grep -v vars | head -n 1)
+fi
+dt=$(awk '/^variable rs_dt equal/ {print $4}' "$restart.vars")
+nout=$(awk '/^variable rs_nout equal/ {print $4}' "$restart.vars")
+echo "bench: $restart, dt = $dt, $steps steps per run, $reps A/B pairs; machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores" >&2
+
+run() {    # run NAME BINARY INPUT [launcher...]
+  local name=$1 bin=$2 in=$3
+  shift 3
+  (cd "$here" && "$@" "$bin" -in "$in" -var restart "$restart" -var kn 2e8 -var dt "$dt" \
+    -var steps "$steps" -var nout "$nout" -var out "$work/$name" -log "$work/$name.log" \
+    -screen none -nocite)
+}
+
+logs=()
+for r in $(seq 1 "$reps"); do
+  run "A$r" "$lmp_silo" in.plugin
+  run "B$r" lmp in.stock
+  logs+=("$work/A$r.log" "$work/B$r.log")
+  echo "bench: pair $r done" >&2
+done
+run np1 "$lmp_silo" in.plugin
+run np2 "$lmp_silo" in.plugin mpirun --oversubscribe -np 2
+# two partitions: each its own copy of the scene (the same restart), its own log
+(cd "$here" && mpirun --oversubscribe -np 2 "$lmp_silo" -partition 2x1 -in in.plugin \
+  -var restart "$restart" -var kn 2e8 -var dt "$dt" -var steps "$steps" -var nout "$nout" \
+  -var out "$work/part" -log "$work/part.log" -plog "$work/part.plog" -pscreen none \
+  -screen none -nocite)
+
+# the plugin fixes' share of the loop: perf samples (cpu-clock) in their code
+perf record -q -e cpu-clock -F 499 -o "$work/perf.data" -- \
+  bash -c "cd '$here' && '$lmp_silo' -in in.plugin -var restart '$restart' -var kn 2e8 \
+    -var dt '$dt' -var steps '$steps' -var nout '$nout' -var out '$work/perf' \
+    -log '$work/perf.log' -screen none -nocite" 2>/dev/null
+perf report -q -i "$work/perf.data" --stdio --sort symbol 2>/dev/null > "$work/perf.txt"
+share=$(awk '/Fix(Obstacle|Outflow|Stability|FreezeSilo)::/ {gsub("%", "", $1); s += $1}
+  END {printf "%.4f", s / 100}' "$work/perf.txt")
+echo "bench: plugin fixes' share of the samples: $share; top symbols:" >&2
+head -n 12 "$work/perf.txt" >&2
+
+"$build/tests/benchmarks/silo/bench_summary" "$top/docs/results/performance.json" "$dt" "$share" \
+  "${logs[@]}" --np1 "$work/np1.log" --np2 "$work/np2.log" \
+  --partitions "$work/part.plog.0" "$work/part.plog.1" \
+  --series "$work/A1.series.txt" "$work/B1.series.txt"
+echo "bench: logs and profiles in $work" >&2
