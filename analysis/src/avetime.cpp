@@ -100,6 +100,16 @@ AveTimeFile read_avetime(const std::string &path, Progress progress) {
       file.blocks.push_back(start_block(comments, path, in.line_number()));
       cur = &file.blocks.back();
       comments.clear();
+      if (file.blocks.size() == 1 && in.plain_size() > 0) {
+        // Rows ~ file size / this line's length (+10 %): one allocation for the whole table.
+        const auto rows = static_cast<std::size_t>(1.1 * static_cast<double>(in.plain_size()) /
+                                                   static_cast<double>(line.size() + 1));
+        cur->table.values.reserve(rows * cur->table.columns.size());
+        cur->table.lines.reserve(rows);
+        advise_huge_pages(cur->table.values.data(),
+                          rows * cur->table.columns.size() * sizeof(double));
+        advise_huge_pages(cur->table.lines.data(), rows * sizeof(std::size_t));
+      }
     }
     parse_numbers(line, nums, path, in.line_number());
     Table &t = cur->table;

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -74,6 +75,10 @@ LineReader::LineReader(const std::string &path, Progress progress)
 }
 
 LineReader::~LineReader() = default;
+
+std::uint64_t LineReader::plain_size() const {
+  return src_->gz ? 0 : src_->size;
+}
 
 bool LineReader::refill() {
   if (eof_) return false;
@@ -187,6 +192,18 @@ void parse_numbers(std::string_view line, std::vector<double> &out, const std::s
     out.push_back(v);
     p = end;
   }
+}
+
+void advise_huge_pages(void *p, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto b = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const auto e = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (e > b) ::madvise(reinterpret_cast<void *>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
 }
 
 std::vector<double> Table::column(std::size_t col) const {

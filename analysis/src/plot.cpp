@@ -191,10 +191,6 @@ std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
   std::ostringstream b;
   b << "set grid\nset logscale xy\nset xlabel 'analysed span of simulated time'\n"
        "set ylabel 'relative standard error'\n";
-  if (!pts.empty() && !std::isnan(pts.front().wall_seconds))
-    b << "set x2label 'wall time (s)'\nset x2tics\nset link x2 via x*"
-      << pts.back().wall_seconds / pts.back().span << " inverse x/"
-      << pts.back().wall_seconds / pts.back().span << "\n";
   b << "plot '" << dat
     << "' u 1:3 w lp t 'Q', '' u 1:4 w lp t 'dF/dt', '' u 1:5 w lp dt 2 t "
        "'dF/dt (naive OLS)'";

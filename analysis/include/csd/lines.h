@@ -30,6 +30,9 @@ class LineReader {
   // 1-based number of the line last returned.
   std::size_t line_number() const { return line_no_; }
   const std::string &path() const { return path_; }
+  // Size of an uncompressed file in bytes, 0 for gzip (unknown until read): lets readers
+  // reserve their tables once instead of growing them by copies.
+  std::uint64_t plain_size() const;
 
  private:
   bool refill();
@@ -57,6 +60,11 @@ double parse_number(std::string_view token, const std::string &file, std::size_t
 // as parse_number. This is the hot loop of every reader.
 void parse_numbers(std::string_view line, std::vector<double> &out, const std::string &file,
                    std::size_t line_no);
+
+// Asks the kernel to back [p, p + bytes) with transparent huge pages (Linux madvise; a no-op
+// elsewhere or when refused). Used on freshly reserved, untouched table storage: filling 1 GB
+// of 4 KiB pages costs ~250k page faults, several seconds on a VM.
+void advise_huge_pages(void *p, std::size_t bytes);
 
 // A numeric table: named columns, row-major values, and the source line of every row so that
 // later checks (time going backwards...) can still point at the line.

@@ -29,7 +29,7 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
 std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
                                   const std::vector<ShapeFit> &fits, double g,
                                   const std::string &stem, const PlotOptions &opt);
-// Relative errors of Q and dF/dt against analysed span (and wall time when known).
+// Relative errors of Q and dF/dt against analysed span (the .dat also holds the wall time).
 std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
                                           const std::string &stem, const PlotOptions &opt);
 

@@ -29,12 +29,12 @@ enum class Partner { Grain, FrozenGrain, Wall };
 
 // dt_max = t_c / kDtWarnDivisor is the bound we recommend (and warn above); above
 // t_c / kDtFailDivisor the guard refuses to run. Measured with LAMMPS's velocity Verlet on an
-// undamped head-on Hertz collision (kn = 2e5 and 2e8, v = 1; docs/stability.md), the relative
-// kinetic-energy error after one contact is 2e-2 at t_c/5, 1.8e-3 at t_c/10, 4e-4 at t_c/15,
-// 1.5e-4 at t_c/20, 7e-6 at t_c/50 and 1e-7 at t_c/100: 50 steps per contact make the error of
-// a collision negligible next to the damping (1 - e^2 = 8 % at the paper's e = 0.96), while
-// below 15 a grain in a dense pile (thousands of contacts per time unit) accumulates errors
-// comparable to the dissipation itself.
+// undamped head-on Hertz collision (kn = 2e5 and 2e8, v = 1; docs/stability/collision.csv), the
+// relative kinetic-energy error after one contact is 2.1e-2 at t_c/5, 1.9e-3 at t_c/10, 4.5e-4
+// at t_c/15, 1.7e-4 at t_c/20, 6.8e-6 at t_c/50 and 6e-7 at t_c/100: 50 steps per contact make
+// the error of a collision negligible next to the damping (1 - e^2 = 8 % at the paper's
+// e = 0.96), while below 15 a grain in a dense pile (thousands of contacts per time unit)
+// accumulates errors comparable to the dissipation itself.
 constexpr double kDtWarnDivisor = 50;
 constexpr double kDtFailDivisor = 15;
 
