@@ -44,7 +44,7 @@ constexpr double OVERLAP_TOL = 1.0e-9;
 FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), type(0), diameter(1.0), density(1.0), xref(0.0), yref(0.0),
       torque_given(0), bxlo(0.0), bxhi(0.0), bylo(0.0), byhi(0.0), ngrains(0), force_flag(0),
-      contact_step(-1), ncontact(0.0) {
+      contact_step(-1), ncontact(0.0), keep_grain_forces(0) {
   if (narg < 4)
     error->all(FLERR, "fix obstacle: missing shape (use circle, ellipse, triangle, "
                       "itriangle, bar, polygon or floor)");
@@ -156,6 +156,7 @@ FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "fix obstacle: {}: {}", shape, e.what());
   }
   if (!torque_given) xref = g.centre.x, yref = g.centre.y;
+  outline = g.outline;
   for (const auto &c : g.centres) {
     gx.push_back(c.x);
     gy.push_back(c.y);
@@ -413,7 +414,12 @@ void FixObstacle::post_force(int /*vflag*/) {
   double **omega = atom->omega, **torque = atom->torque;
   fsum[0] = fsum[1] = fsum[2] = 0.0;
   force_flag = 0;
+  if (keep_grain_forces) fgrain.clear();
   for (int i : mine) {
+    if (keep_grain_forces) {
+      fgrain.push_back(f[i][0]);
+      fgrain.push_back(f[i][1]);
+    }
     fsum[0] += f[i][0];
     fsum[1] += f[i][1];
     fsum[2] += (x[i][0] - xref) * f[i][1] - (x[i][1] - yref) * f[i][0] + torque[i][2];
@@ -423,25 +429,31 @@ void FixObstacle::post_force(int /*vflag*/) {
 }
 
 /* ---------------------------------------------------------------------- */
+// The structure's grain that a disc overlaps most deeply, or -1 if it touches none.
+
+int FixObstacle::touching(double xi, double yi, double ri) const {
+  if (xi < bxlo - ri || xi > bxhi + ri || yi < bylo - ri || yi > byhi + ri) return -1;
+  int best = -1;
+  double deepest = 0.0;
+  for (size_t k = 0; k < gx.size(); k++) {
+    const double dx = xi - gx[k], dy = yi - gy[k], rsum = ri + gr[k], d2 = dx * dx + dy * dy;
+    if (d2 >= rsum * rsum) continue;
+    const double depth = rsum - sqrt(d2);
+    if (best < 0 || depth > deepest) best = static_cast<int>(k), deepest = depth;
+  }
+  return best;
+}
+
+/* ---------------------------------------------------------------------- */
 // Count, once per step and only when asked, the moving grains in contact.
 
 void FixObstacle::count_contacts() {
-  double **x = atom->x;
-  double *radius = atom->radius;
   const int frozenbit = group->bitmask[group->find(FROZEN_GROUP)];
   int n = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (atom->mask[i] & frozenbit) continue;
-    const double xi = x[i][0], yi = x[i][1], ri = radius[i];
-    if (xi < bxlo - ri || xi > bxhi + ri || yi < bylo - ri || yi > byhi + ri) continue;
-    for (size_t k = 0; k < gx.size(); k++) {
-      const double dx = xi - gx[k], dy = yi - gy[k], rsum = ri + gr[k];
-      if (dx * dx + dy * dy < rsum * rsum) {
-        n++;
-        break;
-      }
-    }
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(atom->mask[i] & frozenbit) &&
+        touching(atom->x[i][0], atom->x[i][1], atom->radius[i]) >= 0)
+      n++;
   double nd = n;
   MPI_Allreduce(&nd, &ncontact, 1, MPI_DOUBLE, MPI_SUM, world);
   contact_step = update->ntimestep;

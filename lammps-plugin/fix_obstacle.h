@@ -14,12 +14,17 @@ FixStyle(obstacle,FixObstacle);
 
 #include "fix.h"
 
+#include "shapes.h"
+
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
 class FixObstacle : public Fix {
+  friend class ComputeObstacleProfile;
+  friend class ComputeSiloExit;
+
  public:
   FixObstacle(class LAMMPS *, int, char **);
   void post_constructor() override;
@@ -53,11 +58,16 @@ class FixObstacle : public Fix {
   bigint contact_step;         // step at which ncontact was last counted
   double ncontact;             // moving grains touching the structure
 
+  SiloShapes::Outline outline; // centre line of the outline grains, for the load profile
+  int keep_grain_forces;       // 1 once a compute asks for the force on each grain
+  std::vector<double> fgrain;  // Fx, Fy of each grain in mine, as read in post_force
+
   void build();
   void adopt();
   void gather();
   void refresh_local();
   void count_contacts();
+  int touching(double, double, double) const;
   void ensure_frozen_group();
 };
 

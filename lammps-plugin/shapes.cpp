@@ -144,11 +144,13 @@ void fill_inside(const std::vector<Point> &outline, Point origin, double d,
 }
 
 /* ---------------------------------------------------------------------- */
-// Grains on a closed centre polygon, optionally filled.
+// Grains on a closed counter-clockwise centre polygon, optionally filled; s = 0 at start.
 
-Grains closed_shape(const std::vector<Point> &centre_polygon, Point reference, const Options &opt) {
+Grains closed_shape(const std::vector<Point> &centre_polygon, Point reference, Point start,
+                    const Options &opt) {
   Grains g;
   g.centre = reference;
+  g.outline = Outline::path(centre_polygon, true, start);
   sample_closed(centre_polygon, opt.spacing, g.centres);
   if (opt.fill) {
     const std::vector<Point> outline = g.centres;
@@ -173,28 +175,19 @@ Grains ellipse(double xc, double ylow, double width, double height, const Option
   Grains g;
   g.centre = c;
   if (a <= TINY * opt.diameter || b <= TINY * opt.diameter) {
-    sample_segment({c.x - a, c.y - b}, {c.x + a, c.y + b}, opt.spacing, g.centres);
+    const Point lo{c.x - a, c.y - b}, hi{c.x + a, c.y + b};
+    sample_segment(lo, hi, opt.spacing, g.centres);
     if (a <= TINY * opt.diameter && b <= TINY * opt.diameter) g.centres.resize(1);
+    g.outline = Outline::path({lo, hi}, false, lo);
     return g;
   }
-  // arc length along the first quadrant (theta from -pi/2 to 0), tabulated
-  std::vector<double> s(ARC_STEPS + 1, 0.0);
-  auto at = [&](double th) { return Point{a * std::cos(th), b * std::sin(th)}; };
-  for (int k = 1; k <= ARC_STEPS; ++k) {
-    const Point p = at(-0.5 * PI + 0.5 * PI * (k - 1) / ARC_STEPS);
-    const Point q = at(-0.5 * PI + 0.5 * PI * k / ARC_STEPS);
-    s[k] = s[k - 1] + std::hypot(q.x - p.x, q.y - p.y);
-  }
-  const double quarter = s[ARC_STEPS];
+  g.outline = Outline::ellipse(c, a, b);
+  const double quarter = 0.25 * g.outline.length();
   const int m = std::max(1, static_cast<int>(std::ceil(quarter / opt.spacing - TINY)));
   std::vector<Point> q1; // first-quadrant offsets, bottom point included, right point not
   for (int j = 0; j < m; ++j) {
-    const double target = quarter * j / m;
-    const auto it = std::lower_bound(s.begin(), s.end(), target);
-    const int k = std::max(1, static_cast<int>(it - s.begin()));
-    const double f = (target - s[k - 1]) / (s[k] - s[k - 1]);
-    const double th = -0.5 * PI + 0.5 * PI * (k - 1 + f) / ARC_STEPS;
-    q1.push_back(at(th));
+    const Point p = g.outline.at(quarter * j / m);
+    q1.push_back({p.x - c.x, p.y - c.y});
   }
   q1[0] = {0.0, -b};
   // mirror the quadrant around the ellipse: bottom -> right -> top -> left
@@ -235,8 +228,9 @@ Grains triangle(double xc, double ylow, double width, bool inverted, const Optio
     v = {{xc, y0}, {xc + 0.5 * side, y0 + h}, {xc - 0.5 * side, y0 + h}};
     centroid = {xc, y0 + 2.0 * h / 3.0};
   }
-  if (side <= TINY * opt.diameter) return Grains{{{xc, y0}}, {xc, y0}};
-  return closed_shape(v, centroid, opt);
+  if (side <= TINY * opt.diameter)
+    return Grains{{{xc, y0}}, {xc, y0}, Outline::path({{xc, y0}}, false, {xc, y0})};
+  return closed_shape(v, centroid, {xc, y0}, opt);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -252,14 +246,15 @@ Grains bar(double xc, double ylow, double width, double thickness, const Options
   if (ht <= TINY * opt.diameter || hw <= TINY * opt.diameter) {
     Grains g;
     g.centre = c;
-    sample_segment({xc - hw, ylow + r}, {xc + hw, ylow + r + std::max(ht, 0.0)}, opt.spacing,
-                   g.centres);
+    const Point lo{xc - hw, ylow + r}, hi{xc + hw, ylow + r + std::max(ht, 0.0)};
+    sample_segment(lo, hi, opt.spacing, g.centres);
     if (hw <= TINY * opt.diameter && ht <= TINY * opt.diameter) g.centres.resize(1);
+    g.outline = Outline::path({lo, hi}, false, lo);
     return g;
   }
   const std::vector<Point> v = {
       {xc - hw, ylow + r}, {xc + hw, ylow + r}, {xc + hw, ylow + r + ht}, {xc - hw, ylow + r + ht}};
-  return closed_shape(v, c, opt);
+  return closed_shape(v, c, {xc, ylow + r}, opt);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -316,7 +311,7 @@ Grains polygon(const std::vector<Point> &vertices, const Options &opt) {
   if (!is_simple(off) || signed_area2(off) <= 0.0)
     throw GeometryError("polygon is too thin for grains of this diameter: its inward offset by "
                         "one grain radius is not a simple polygon");
-  return closed_shape(off, centroid, opt);
+  return closed_shape(off, centroid, off[0], opt);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -340,6 +335,8 @@ Grains floor(double xlo, double xhi, double ycentre, double W, double xexit, dou
   std::reverse(g.centres.begin(), g.centres.end());
   for (double x = xexit + 0.5 * W + r; x + r <= xhi + tol; x += diameter)
     g.centres.push_back({x, ycentre});
+  if (!g.centres.empty())
+    g.outline = Outline::path({g.centres.front(), g.centres.back()}, false, g.centres.front());
   return g;
 }
 
@@ -355,6 +352,144 @@ Box envelope(const std::vector<Point> &centres, double diameter) {
     b.ylo = std::min(b.ylo, p.y), b.yhi = std::max(b.yhi, p.y);
   }
   return {b.xlo - r, b.xhi + r, b.ylo - r, b.yhi + r};
+}
+
+/* ---------------------------------------------------------------------- */
+// An ellipse tabulated at equal steps of its parameter t (from the lowest point, t = -pi/2).
+
+Outline Outline::ellipse(Point c, double a, double b) {
+  Outline o;
+  o.is_ellipse = o.is_closed = true;
+  o.c = c, o.a = a, o.b = b;
+  const int n = 4 * ARC_STEPS;
+  o.cum.assign(n + 1, 0.0);
+  for (int k = 0; k <= n; ++k) {
+    const double t = -0.5 * PI + 2.0 * PI * k / n;
+    o.v.push_back({a * std::cos(t), b * std::sin(t)});
+    if (k > 0)
+      o.cum[k] = o.cum[k - 1] + std::hypot(o.v[k].x - o.v[k - 1].x, o.v[k].y - o.v[k - 1].y);
+  }
+  o.total = o.cum[n];
+  return o;
+}
+
+/* ---------------------------------------------------------------------- */
+// A polyline; its arc length is counted from the point nearest start.
+
+Outline Outline::path(const std::vector<Point> &vertices, bool closed, Point start) {
+  Outline o;
+  o.is_closed = closed;
+  o.v = vertices;
+  const size_t n = o.v.size(), nseg = closed ? n : (n > 0 ? n - 1 : 0);
+  o.cum.assign(nseg + 1, 0.0);
+  for (size_t i = 0; i < nseg; ++i) {
+    const Point p = o.v[i], q = o.v[(i + 1) % n];
+    o.cum[i + 1] = o.cum[i] + std::hypot(q.x - p.x, q.y - p.y);
+  }
+  o.total = o.cum[nseg];
+  o.s0 = o.locate(start).s;
+  return o;
+}
+
+/* ---------------------------------------------------------------------- */
+// Nearest outline point: its arc length from the start, the outward normal and the tangent.
+
+Location Outline::locate(Point p) const {
+  if (is_ellipse) {
+    double u = std::atan2((p.y - c.y) / b, (p.x - c.x) / a) + 0.5 * PI; // parameter from the bottom
+    if (u < 0.0) u += 2.0 * PI;
+    const double step = 2.0 * PI / (static_cast<double>(cum.size()) - 1.0);
+    const size_t k = std::min(static_cast<size_t>(u / step), cum.size() - 2);
+    const double f = u / step - static_cast<double>(k);
+    const double t = u - 0.5 * PI;
+    const double nx = std::cos(t) / a, ny = std::sin(t) / b, nl = std::hypot(nx, ny);
+    const Point n{nx / nl, ny / nl};
+    return {cum[k] + f * (cum[k + 1] - cum[k]), n, {-n.y, n.x}};
+  }
+  const size_t nv = v.size(), nseg = cum.size() - 1;
+  if (nseg == 0) return {0.0, {0.0, 1.0}, {1.0, 0.0}};
+  // outward normal of segment i: right of the direction if closed (counter-clockwise), else left
+  auto normal = [&](size_t i) {
+    const Point q = v[i], r = v[(i + 1) % nv];
+    const double l = std::hypot(r.x - q.x, r.y - q.y);
+    if (l <= TINY) return Point{0.0, 0.0};
+    const double ex = (r.x - q.x) / l, ey = (r.y - q.y) / l;
+    return is_closed ? Point{ey, -ex} : Point{-ey, ex};
+  };
+  size_t best = 0;
+  double bestd = std::numeric_limits<double>::infinity(), bestt = 0.0;
+  for (size_t i = 0; i < nseg; ++i) {
+    const Point q = v[i], r = v[(i + 1) % nv];
+    const double dx = r.x - q.x, dy = r.y - q.y, l2 = dx * dx + dy * dy;
+    const double t =
+        l2 > 0.0 ? std::clamp(((p.x - q.x) * dx + (p.y - q.y) * dy) / l2, 0.0, 1.0) : 0.0;
+    const double d = std::hypot(q.x + t * dx - p.x, q.y + t * dy - p.y);
+    if (d < bestd - TINY) best = i, bestd = d, bestt = t;
+  }
+  Point n = normal(best);
+  // at a vertex between two segments the normal is the bisector of theirs
+  const bool at_start = bestt <= TINY && (is_closed || best > 0);
+  const bool at_end = bestt >= 1.0 - TINY && (is_closed || best + 1 < nseg);
+  if (at_start || at_end) {
+    const Point m = normal(at_start ? (best + nseg - 1) % nseg : (best + 1) % nseg);
+    const double l = std::hypot(n.x + m.x, n.y + m.y);
+    if (l > TINY) n = {(n.x + m.x) / l, (n.y + m.y) / l};
+  }
+  double s = cum[best] + bestt * (cum[best + 1] - cum[best]) - s0;
+  if (is_closed && s < 0.0) s += total;
+  if (is_closed && s >= total) s -= total;
+  const Point tangent = is_closed ? Point{-n.y, n.x} : Point{n.y, -n.x};
+  return {s, n, tangent};
+}
+
+/* ---------------------------------------------------------------------- */
+// The outline point at arc length s from the start (taken modulo the length if closed).
+
+Point Outline::at(double s) const {
+  if (cum.size() < 2) return v.empty() ? c : v[0];
+  double raw = s + s0;
+  if (is_closed) raw -= total * std::floor(raw / total);
+  const auto it = std::lower_bound(cum.begin(), cum.end(), raw);
+  const size_t k = std::clamp(static_cast<size_t>(it - cum.begin()), size_t(1), cum.size() - 1);
+  const double f = cum[k] > cum[k - 1] ? (raw - cum[k - 1]) / (cum[k] - cum[k - 1]) : 0.0;
+  if (is_ellipse) {
+    const double t = -0.5 * PI + 2.0 * PI * (static_cast<double>(k - 1) + f) / (cum.size() - 1.0);
+    return {c.x + a * std::cos(t), c.y + b * std::sin(t)};
+  }
+  const Point q = v[k - 1], r = v[k % v.size()];
+  return {q.x + f * (r.x - q.x), q.y + f * (r.y - q.y)};
+}
+
+/* ---------------------------------------------------------------------- */
+// Area of the disc of radius r about the origin with x <= X and y <= Y: the integral over x of
+// the chord below Y, whose pieces (2h, Y + h or 0, h = sqrt(r^2 - x^2)) integrate in closed form.
+
+namespace {
+double quadrant_area(double X, double Y, double r) {
+  if (X <= -r || Y <= -r) return 0.0;
+  X = std::min(X, r);
+  auto H = [r](double x) { // antiderivative of h
+    const double h = std::sqrt(std::max(0.0, r * r - x * x));
+    return 0.5 * (x * h + r * r * std::asin(std::clamp(x / r, -1.0, 1.0)));
+  };
+  // integral of piece (0: nothing, 1: Y + h, 2: 2h) over [lo, hi] cut at X
+  auto piece = [&](int kind, double lo, double hi) {
+    hi = std::min(hi, X);
+    if (hi <= lo || kind == 0) return 0.0;
+    return kind == 2 ? 2.0 * (H(hi) - H(lo)) : Y * (hi - lo) + H(hi) - H(lo);
+  };
+  if (Y >= r) return piece(2, -r, r);
+  const double xs = std::sqrt(r * r - Y * Y); // where the chord's top crosses y = Y
+  const int outer = Y >= 0.0 ? 2 : 0;
+  return piece(outer, -r, -xs) + piece(1, -xs, xs) + piece(outer, xs, r);
+}
+} // namespace
+
+double disc_rectangle_area(Point p, double r, double xlo, double xhi, double ylo, double yhi) {
+  if (xhi <= xlo || yhi <= ylo) return 0.0;
+  const double x1 = xlo - p.x, x2 = xhi - p.x, y1 = ylo - p.y, y2 = yhi - p.y;
+  return quadrant_area(x2, y2, r) - quadrant_area(x1, y2, r) - quadrant_area(x2, y1, r) +
+         quadrant_area(x1, y1, r);
 }
 
 /* ---------------------------------------------------------------------- */

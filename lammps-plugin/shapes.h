@@ -24,10 +24,42 @@ struct Point {
   double x, y;
 };
 
-// Grain centres of one structure and the reference point used for its torque.
+// Where a point of a structure lies along its outline: the arc length s of the nearest point of
+// the centre outline, the outward unit normal and the unit tangent (direction of growing s).
+struct Location {
+  double s;
+  Point normal, tangent;
+};
+
+// The curve the outline grains' centres lie on. Closed outlines run counter-clockwise from
+// their start point (s in [0, length)); open ones (a bar one grain thick, the floor) run from
+// their first point to their last, with the normal on their left.
+class Outline {
+ public:
+  Outline() = default;
+  // Ellipse of semi-axes a, b about c, starting at its lowest point.
+  static Outline ellipse(Point c, double a, double b);
+  // Polyline through the vertices (counter-clockwise if closed), s = 0 at its point nearest start.
+  static Outline path(const std::vector<Point> &vertices, bool closed, Point start);
+  double length() const { return total; }
+  bool closed() const { return is_closed; }
+  Location locate(Point p) const;
+  Point at(double s) const;
+
+ protected:
+  bool is_ellipse = false, is_closed = false;
+  Point c{0.0, 0.0};            // ellipse centre
+  double a = 0.0, b = 0.0;      // ellipse semi-axes
+  std::vector<Point> v;         // path vertices, or the ellipse tabulated at equal parameter steps
+  std::vector<double> cum;      // arc length at each vertex (closed: one more, the full loop)
+  double total = 0.0, s0 = 0.0; // full length; raw arc length of the start point
+};
+
+// Grain centres of one structure, the reference point used for its torque and its outline.
 struct Grains {
   std::vector<Point> centres;
   Point centre;
+  Outline outline;
 };
 
 // Geometry that cannot be built (negative width, too small for the grains, ...).
@@ -61,6 +93,10 @@ struct Box {
   double xlo, xhi, ylo, yhi;
 };
 Box envelope(const std::vector<Point> &centres, double diameter);
+
+// Area of the intersection of the disc (centre p, radius r) with the rectangle
+// [xlo, xhi] x [ylo, yhi], exact to round-off.
+double disc_rectangle_area(Point p, double r, double xlo, double xhi, double ylo, double yhi);
 
 // Largest centre-to-centre distance between each grain and its nearest neighbour (length).
 double largest_neighbour_distance(const std::vector<Point> &centres);

@@ -10,6 +10,8 @@
 #include "modify.h"
 #include "version.h"
 
+#include "compute_obstacle_profile.h"
+#include "compute_silo_exit.h"
 #include "fix_freeze_silo.h"
 #include "fix_obstacle.h"
 #include "fix_outflow.h"
@@ -19,23 +21,49 @@ using namespace LAMMPS_NS;
 
 namespace {
 
-template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg) {
+template <class Base, class T> Base *creator(LAMMPS *lmp, int narg, char **arg) {
   return new T(lmp, narg, arg);
 }
 
-struct FixEntry {
+template <class Base> struct Entry {
   const char *name, *info;
-  Fix *(*creator)(LAMMPS *, int, char **);
+  Base *(*creator)(LAMMPS *, int, char **);
 };
 
-const FixEntry FIXES[] = {
+const Entry<Fix> FIXES[] = {
     {"obstacle", "frozen-grain obstacle or floor that reports its force",
-     &fix_creator<FixObstacle>},
-    {"outflow", "counts grains through an exit once each", &fix_creator<FixOutflow>},
-    {"stability", "time-step and blow-up guard of granular contacts", &fix_creator<FixStability>},
+     &creator<Fix, FixObstacle>},
+    {"outflow", "counts grains through an exit once each", &creator<Fix, FixOutflow>},
+    {"stability", "time-step and blow-up guard of granular contacts", &creator<Fix, FixStability>},
     {"freeze/silo", "marks the frozen group for granular pair styles (internal)",
-     &fix_creator<FixFreezeSilo>},
+     &creator<Fix, FixFreezeSilo>},
 };
+
+const Entry<Compute> COMPUTES[] = {
+    {"obstacle/profile", "load of the moving grains along an obstacle's outline",
+     &creator<Compute, ComputeObstacleProfile>},
+    {"silo/exit", "packing, velocity and free surface at a silo's exit",
+     &creator<Compute, ComputeSiloExit>},
+};
+
+/* ---------------------------------------------------------------------- */
+// Hand each style of one table to LAMMPS's plugin registry.
+
+template <class Base, size_t N>
+void register_table(const Entry<Base> (&table)[N], const char *style, void *lmp, void *handle,
+                    lammpsplugin_regfunc register_plugin) {
+  for (const auto &e : table) {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.style = style;
+    plugin.name = e.name;
+    plugin.info = e.info;
+    plugin.author = "SiloCSD developers";
+    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e.creator);
+    plugin.handle = handle;
+    (*register_plugin)(&plugin, lmp);
+  }
+}
 
 } // namespace
 
@@ -45,6 +73,8 @@ const FixEntry FIXES[] = {
 void silo_register_styles(LAMMPS *lmp) {
   for (const auto &e : FIXES)
     (*lmp->modify->fix_map)[e.name] = e.creator;
+  for (const auto &e : COMPUTES)
+    (*lmp->modify->compute_map)[e.name] = e.creator;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -52,15 +82,6 @@ void silo_register_styles(LAMMPS *lmp) {
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
-  for (const auto &e : FIXES) {
-    lammpsplugin_t plugin;
-    plugin.version = LAMMPS_VERSION;
-    plugin.style = "fix";
-    plugin.name = e.name;
-    plugin.info = e.info;
-    plugin.author = "SiloCSD developers";
-    plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e.creator);
-    plugin.handle = handle;
-    (*register_plugin)(&plugin, lmp);
-  }
+  register_table(FIXES, "fix", lmp, handle, register_plugin);
+  register_table(COMPUTES, "compute", lmp, handle, register_plugin);
 }

@@ -13,7 +13,7 @@ target_compile_definitions(silo_testlib PUBLIC
   SILO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 silo_warnings(silo_testlib)
 
-foreach(t test_obstacle test_outflow test_processes test_stability)
+foreach(t test_obstacle test_outflow test_processes test_stability test_computes)
   add_executable(${t} ${t}.cpp)
   silo_lammps_headers(${t})
   target_link_libraries(${t} PRIVATE silo_testlib)

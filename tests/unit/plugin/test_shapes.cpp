@@ -164,3 +164,86 @@ TEST(Shapes, BadSizesAreRefusedWithTheReason)
   wide.spacing = 1.5;
   EXPECT_NE(message([&] { ellipse(0, 0, 8, 8, wide); }).find("spacing"), std::string::npos);
 }
+
+// Outlines: arc length from the start point, outward normals, and the point at an arc length.
+TEST(Shapes, CircleOutlineStartsAtTheBottomAndRunsCounterClockwise)
+{
+  const Grains g = ellipse(17.0, 6.0, 8.0, 8.0, Options());
+  const Outline &o = g.outline;
+  const double R = 3.5, P = 2.0 * M_PI * R;
+  EXPECT_TRUE(o.closed());
+  EXPECT_NEAR(o.length(), P, 1e-6);
+  for (const double theta : {0.0, 0.3, 1.0, 2.5, 4.0, 6.0}) { // angle from the bottom, CCW
+    const Point p{17.0 + R * std::sin(theta), 10.0 - R * std::cos(theta)};
+    const Location loc = o.locate(p);
+    EXPECT_NEAR(loc.s, R * theta, 1e-6) << theta;
+    EXPECT_NEAR(loc.normal.x, std::sin(theta), 1e-9);
+    EXPECT_NEAR(loc.normal.y, -std::cos(theta), 1e-9);
+    EXPECT_NEAR(loc.tangent.x, std::cos(theta), 1e-9);
+    EXPECT_NEAR(loc.tangent.y, std::sin(theta), 1e-9);
+    const Point q = o.at(R * theta);
+    EXPECT_NEAR(q.x, p.x, 1e-6);
+    EXPECT_NEAR(q.y, p.y, 1e-6);
+  }
+}
+
+TEST(Shapes, TriangleOutlineEdgesVerticesAndStart)
+{
+  const Grains g = triangle(17.0, 3.0, 8.0, false, Options());
+  const Outline &o = g.outline;
+  const double side = 7.0, h = side * std::sqrt(3.0) / 2.0;
+  EXPECT_NEAR(o.length(), 3.0 * side, 1e-12);
+  // s = 0 at the middle of the base, which faces down
+  Location loc = o.locate({17.0, 3.5});
+  EXPECT_NEAR(loc.s, 0.0, 1e-12);
+  EXPECT_NEAR(loc.normal.y, -1.0, 1e-12);
+  // the apex is half-way round; its normal is the bisector (straight up)
+  loc = o.locate({17.0, 3.5 + h});
+  EXPECT_NEAR(loc.s, 1.5 * side, 1e-12);
+  EXPECT_NEAR(loc.normal.x, 0.0, 1e-12);
+  EXPECT_NEAR(loc.normal.y, 1.0, 1e-12);
+  // mid right edge: normal at 30 degrees above the horizontal
+  loc = o.locate({17.0 + 0.25 * side, 3.5 + 0.5 * h});
+  EXPECT_NEAR(loc.s, side, 1e-12);
+  EXPECT_NEAR(loc.normal.x, std::sqrt(3.0) / 2.0, 1e-12);
+  EXPECT_NEAR(loc.normal.y, 0.5, 1e-12);
+  // every grain of the outline lies on it
+  for (const Point &p : g.centres) {
+    const Point q = o.at(o.locate(p).s);
+    EXPECT_NEAR(std::hypot(q.x - p.x, q.y - p.y), 0.0, 1e-9);
+  }
+}
+
+TEST(Shapes, ThinBarOutlineIsOpenLeftToRightFacingUp)
+{
+  const Grains g = bar(17.0, 5.0, 6.0, 1.0, Options());
+  const Outline &o = g.outline;
+  EXPECT_FALSE(o.closed());
+  EXPECT_NEAR(o.length(), 5.0, 1e-12);
+  const Location loc = o.locate({18.5, 5.5});
+  EXPECT_NEAR(loc.s, 4.0, 1e-12);
+  EXPECT_NEAR(loc.normal.y, 1.0, 1e-12);
+  EXPECT_NEAR(loc.tangent.x, 1.0, 1e-12);
+}
+
+TEST(Shapes, DiscRectangleAreaIsExact)
+{
+  const double r = 0.5, A = M_PI * r * r;
+  EXPECT_NEAR(disc_rectangle_area({0, 0}, r, -1, 1, -1, 1), A, 1e-15);
+  EXPECT_NEAR(disc_rectangle_area({0, 0}, r, 0, 1, -1, 1), 0.5 * A, 1e-15);
+  EXPECT_NEAR(disc_rectangle_area({0, 0}, r, 0, 1, 0, 1), 0.25 * A, 1e-15);
+  EXPECT_EQ(disc_rectangle_area({0, 0}, r, 0.6, 1, -1, 1), 0.0);
+  // a band 0 < y < h through the disc: the circular segment r^2 asin(h/r) + h sqrt(r^2 - h^2)
+  for (const double h : {0.1, 0.25, 0.4}) {
+    const double band = r * r * std::asin(h / r) + h * std::sqrt(r * r - h * h);
+    EXPECT_NEAR(disc_rectangle_area({0.3, 0}, r, -5, 5, 0, h), band, 1e-15) << h;
+    EXPECT_NEAR(disc_rectangle_area({0, 0.7}, r, h, 5, 0, 5), 0.5 * A - band, 1e-15);
+  }
+  // cells of a grid add up to the disc
+  double sum = 0.0;
+  for (int i = -3; i < 3; ++i)
+    for (int j = -3; j < 3; ++j)
+      sum += disc_rectangle_area({0.13, -0.07}, r, 0.21 * i, 0.21 * (i + 1), 0.19 * j,
+                                 0.19 * (j + 1));
+  EXPECT_NEAR(sum, A, 1e-14);
+}
