@@ -22,7 +22,8 @@ add_library(csd STATIC
   src/csdfit.cpp
   src/table.cpp
   src/plot.cpp
-  src/convergence.cpp)
+  src/convergence.cpp
+  src/profile.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json)
 silo_warnings(csd)

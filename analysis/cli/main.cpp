@@ -7,6 +7,7 @@
 #include "csd/errors.h"
 #include "csd/log.h"
 #include "csd/plot.h"
+#include "csd/profile.h"
 #include "csd/run.h"
 #include "csd/stability.h"
 #include "csd/table.h"
@@ -531,10 +532,56 @@ int main(int argc, char **argv) {
       ->capture_default_str();
   stab->add_flag("--json", st_json, "JSON output (contact_time, dt_max, ...)");
 
+  std::vector<std::string> prof_files, prof_labels;
+  double prof_from = 0, prof_to = 1e300, ex_xexit = 17, ex_W = 6;
+  bool prof_csv = false, prof_nognu = false;
+  std::string prof_plot, ex_file;
+  auto *prof = app.add_subcommand(
+      "profile", "Time-averaged load along obstacle outlines (compute obstacle/profile, fix "
+                 "ave/time mode vector files), one per shape: table and figure");
+  prof->add_option("files", prof_files, "fix ave/time files of compute obstacle/profile")
+      ->required();
+  prof->add_option("--label", prof_labels, "one label per file (default: the file names)");
+  auto *ex = app.add_subcommand(
+      "exit", "Velocity and packing across the exit (compute silo/exit, mode vector file), "
+              "normalised by the centre values, against Janda et al. 2012: v/v0 = "
+              "sqrt(1-(2x/W)^2), phi/phi0 = (1-(2x/W)^2)^(1/nu), nu fitted");
+  ex->add_option("file", ex_file, "fix ave/time file of compute silo/exit's array")->required();
+  ex->add_option("--xexit", ex_xexit, "exit centre")->capture_default_str();
+  ex->add_option("--W", ex_W, "exit width as given to the compute")->capture_default_str();
+  for (auto *c : {prof, ex}) {
+    c->add_option("--from", prof_from, "first output step averaged");
+    c->add_option("--to", prof_to, "last output step averaged");
+    c->add_flag("--csv", prof_csv, "CSV instead of Markdown");
+    c->add_option("--plot", prof_plot, "write the figure into this directory");
+    c->add_flag("--no-gnuplot", prof_nognu, "write data and scripts only");
+  }
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run)
       return cmd_run(run_args, run_json, run_csv, run_md, run_si, run_plot, run_nognu, run_out);
+    if (*prof || *ex) {
+      csd::PlotOptions po;
+      po.outdir = prof_plot, po.run = !prof_nognu;
+      auto average = [&](const std::string &f) {
+        return csd::average_profile(csd::merge_blocks(csd::read_avetime(f)), prof_from, prof_to, f);
+      };
+      if (*ex) {
+        const auto fitted = csd::fit_exit(average(ex_file), ex_xexit, ex_W);
+        csd::write_exit(std::cout, fitted, prof_csv);
+        if (!prof_plot.empty()) csd::plot_exit(fitted, "exit", po);
+        return 0;
+      }
+      std::vector<csd::Profile> ps;
+      for (const auto &f : prof_files)
+        ps.push_back(average(f));
+      if (prof_labels.empty()) prof_labels = prof_files;
+      if (prof_labels.size() != ps.size()) throw csd::InputError("give one --label per file");
+      csd::write_profiles(std::cout, prof_labels, ps, prof_csv);
+      if (!prof_plot.empty()) csd::plot_profiles(prof_labels, ps, "profile", po);
+      return 0;
+    }
     if (*fit) return cmd_fit(fit_files, fit_g, fit_json, fit_csv, fit_md, fit_out);
     if (*table) {
       const auto rows = read_all_runs(table_files);

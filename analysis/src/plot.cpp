@@ -29,9 +29,10 @@ std::ofstream open_out(const std::string &path) {
   return o;
 }
 
-// Writes the script with a PNG and an SVG output of the same plot commands, runs gnuplot.
-std::vector<std::string> finish(const std::string &stem, const std::string &body,
-                                const std::string &size, const PlotOptions &opt) {
+} // namespace
+
+std::vector<std::string> gnuplot_figure(const std::string &stem, const std::string &body,
+                                        const std::string &size, const PlotOptions &opt) {
   const std::string gp = join(opt.outdir, stem + ".gp");
   {
     auto o = open_out(gp);
@@ -62,8 +63,6 @@ std::vector<std::string> finish(const std::string &stem, const std::string &body
   return files;
 }
 
-} // namespace
-
 std::vector<std::string> plot_series(const Series &s, const RunResult &r, const std::string &stem,
                                      const PlotOptions &opt) {
   const std::string dat = stem + ".dat";
@@ -88,7 +87,7 @@ std::vector<std::string> plot_series(const Series &s, const RunResult &r, const 
       << ")*x lw 2 t sprintf('dF/dt = %.4g +- %.2g', " << r.force.slope << ", " << r.force.slope_err
       << ")\n";
   b << "unset multiplot";
-  return finish(stem, b.str(), "800,800", opt);
+  return gnuplot_figure(stem, b.str(), "800,800", opt);
 }
 
 std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::string &stem,
@@ -140,7 +139,7 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
       ++idx;
     }
     b << "\nunset multiplot";
-    for (auto &f : finish(s, b.str(), "800,800", opt))
+    for (auto &f : gnuplot_figure(s, b.str(), "800,800", opt))
       files.push_back(f);
   }
   if (files.empty())
@@ -174,7 +173,7 @@ std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
       ++idx;
     }
   }
-  return finish(stem, b.str(), "800,600", opt);
+  return gnuplot_figure(stem, b.str(), "800,600", opt);
 }
 
 std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
@@ -194,7 +193,7 @@ std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
   b << "plot '" << dat
     << "' u 1:3 w lp t 'Q', '' u 1:4 w lp t 'dF/dt', '' u 1:5 w lp dt 2 t "
        "'dF/dt (naive OLS)'";
-  return finish(stem, b.str(), "800,600", opt);
+  return gnuplot_figure(stem, b.str(), "800,600", opt);
 }
 
 } // namespace csd

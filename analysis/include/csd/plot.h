@@ -18,6 +18,10 @@ struct PlotOptions {
   bool run = true; // false: write .dat and .gp only
 };
 
+// Writes stem.gp into opt.outdir (body twice: PNG and SVG output of the given size "w,h") and,
+// unless opt.run is false, runs gnuplot on it; returns the files written.
+std::vector<std::string> gnuplot_figure(const std::string &stem, const std::string &body,
+                                        const std::string &size, const PlotOptions &opt);
 // Paper Fig. 2: M(t) and F(t) of one run with the fitted lines over the window.
 std::vector<std::string> plot_series(const Series &s, const RunResult &r, const std::string &stem,
                                      const PlotOptions &opt);

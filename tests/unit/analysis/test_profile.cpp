@@ -1,0 +1,60 @@
+// Averages of fix ave/time vector tables, and the exit fit recovering the self-similar forms of
+// Janda et al. (2012) from exact profiles.
+#include "csd/errors.h"
+#include "csd/profile.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace {
+
+// A vector-mode table: for each step, one row per cell (x, phi, vy, grains) from f(step, x).
+template <class F> csd::Table exit_table(const std::vector<double> &steps, int cells, F f) {
+  csd::Table t;
+  t.columns = {"TimeStep", "Row", "c_ex[1]", "c_ex[2]", "c_ex[3]", "c_ex[4]"};
+  for (double s : steps)
+    for (int r = 0; r < cells; ++r) {
+      const double x = 17.0 + 6.0 * ((r + 0.5) / cells - 0.5);
+      const auto v = f(s, x);
+      for (double c : {s, r + 1.0, x, v[0], v[1], 3.0})
+        t.values.push_back(c);
+      t.lines.push_back(t.lines.size() + 3);
+    }
+  return t;
+}
+
+} // namespace
+
+TEST(Profile, AverageTakesTheMeanOfEachRowOverTheChosenSteps) {
+  const auto t = exit_table({100, 200, 300}, 4, [](double s, double x) {
+    return std::vector<double>{s / 100.0, x * s};
+  });
+  const auto p = csd::average_profile(t, 150, 300, "t");
+  EXPECT_EQ(p.steps, 2u);
+  ASSERT_EQ(p.rows.size(), 4u);
+  ASSERT_EQ(p.columns.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.rows[0][1], 2.5);                  // phi: mean of 2 and 3
+  EXPECT_DOUBLE_EQ(p.rows[3][2], p.rows[3][0] * 250.0); // vy: x times the mean step
+  EXPECT_THROW(csd::average_profile(t, 400, 500, "t"), csd::InputError);
+}
+
+TEST(Profile, ExitFitRecoversNuAndTheCentreValues) {
+  const double W = 6.0, nu = 2.3, phi0 = 0.8, v0 = -1.7;
+  const auto t = exit_table({100, 200}, 12, [&](double, double x) {
+    const double w = 1.0 - std::pow(2.0 * (x - 17.0) / W, 2);
+    return std::vector<double>{phi0 * std::pow(w, 1.0 / nu), v0 * std::sqrt(w)};
+  });
+  const auto f = csd::fit_exit(csd::average_profile(t, 0, 1e9, "t"), 17.0, W);
+  EXPECT_NEAR(f.nu, nu, 1e-10);
+  EXPECT_NEAR(f.phi0, phi0, 1e-12);
+  EXPECT_NEAR(f.v0, v0, 1e-12);
+  EXPECT_NEAR(f.v_rms, 0.0, 1e-12);
+  EXPECT_NEAR(f.phi_rms, 0.0, 1e-12);
+  ASSERT_EQ(f.xi.size(), 12u);
+  EXPECT_NEAR(f.xi[0], -11.0 / 12.0, 1e-12);
+  std::ostringstream md;
+  csd::write_exit(md, f, false);
+  EXPECT_NE(md.str().find("nu = 2.3"), std::string::npos) << md.str();
+}
