@@ -63,7 +63,7 @@ const char *model_name(csd::ContactModel m) {
 FixStability::FixStability(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), vimpact(-1.0), max_overlap(0.1), max_speed(-1.0),
       warn_divisor(csd::kDtWarnDivisor), fail_divisor(csd::kDtFailDivisor), tcontact(0.0),
-      restitution(1.0), dt_max(0.0), overlap_seen(0.0), speed_seen(0.0) {
+      restitution(1.0), dt_max(0.0), dt_hard(0.0), overlap_seen(0.0), speed_seen(0.0) {
   nevery = 1000;
   int iarg = 3;
   while (iarg < narg) {
@@ -180,7 +180,7 @@ void FixStability::init() {
          WallParams::kn_of(wall), WallParams::gamman_of(wall), csd::Partner::Wall});
   }
 
-  tcontact = 1e300;
+  tcontact = dt_max = dt_hard = 1e300;
   std::string report;
   for (const Kind &k : kinds) {
     csd::ContactInput in;
@@ -201,28 +201,29 @@ void FixStability::init() {
                  model_name(k.model), k.kn, k.gamman, e.what());
     }
     report += fmt::format("  {:<18s} {} kn = {:.6g} gamma_n = {:.6g}: t_c = {:.6g}, e = {:.4f}, "
-                          "largest overlap {:.3g} d\n",
+                          "largest overlap {:.3g} d, damping limit {:.3g}\n",
                           k.name, model_name(k.model), k.kn, k.gamman, r.contact_time,
-                          r.restitution, r.delta_max / (2.0 * all[1]));
+                          r.restitution, r.delta_max / (2.0 * all[1]), r.dt_damping);
     if (r.contact_time < tcontact) {
       tcontact = r.contact_time;
       restitution = r.restitution;
     }
+    dt_max = std::min(dt_max, r.dt_max);
+    dt_hard = std::min(dt_hard, r.dt_hard);
   }
-  dt_max = tcontact / warn_divisor;
   const double dt = update->dt;
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "fix stability {}: impact speed {:.6g}, grain mass {:.6g}, radius {:.6g}\n{}"
                    "  dt = {:.6g} = t_c / {:.4g}; recommended dt <= t_c / {:g} = {:.6g}, "
-                   "refused above t_c / {:g} = {:.6g}\n",
-                   id, v, all[0], all[1], report, dt, tcontact / dt, warn_divisor, dt_max,
-                   fail_divisor, tcontact / fail_divisor);
-  if (dt > tcontact / fail_divisor)
+                   "refused above {:.6g}\n",
+                   id, v, all[0], all[1], report, dt, tcontact / dt, warn_divisor, dt_max, dt_hard);
+  if (dt > dt_hard)
     error->all(FLERR,
                "fix stability: time step {} is larger than t_c / {:g} = {:.6g} (contact time "
-               "t_c = {:.6g}): collisions are not resolved; reduce the time step below {:.6g}",
-               dt, fail_divisor, tcontact / fail_divisor, tcontact, dt_max);
+               "t_c = {:.6g}) or the damping limit: collisions are not resolved; reduce the time "
+               "step below {:.6g}",
+               dt, fail_divisor, dt_hard, tcontact, dt_max);
   if (dt > dt_max && comm->me == 0)
     error->warning(
         FLERR,

@@ -35,7 +35,8 @@ class FixStability : public Fix {
 
   double tcontact;     // shortest contact duration of the run's contacts (time)
   double restitution;  // restitution coefficient of that contact
-  double dt_max;       // t_c / warn_divisor (time)
+  double dt_max;       // recommended largest time step, t_c / warn_divisor (time)
+  double dt_hard;      // refused above: t_c / fail_divisor or the damping limit (time)
   double overlap_seen; // largest overlap at the last check (fraction of the diameter)
   double speed_seen;   // largest speed at the last check (velocity)
 

@@ -391,6 +391,7 @@ int cmd_stability(csd::ContactInput in, const std::string &model, const std::str
               {"restitution", r.restitution},
               {"delta_max", r.delta_max},
               {"dt_max", r.dt_max},
+              {"dt_damping", r.dt_damping},
               {"dt_hard", r.dt_hard},
               {"warn_divisor", in.warn_divisor},
               {"fail_divisor", in.fail_divisor}};
@@ -409,6 +410,7 @@ int cmd_stability(csd::ContactInput in, const std::string &model, const std::str
               << ", max overlap " << g(r.delta_max, 3) << "\n"
               << "  dt_max = t_c/" << in.warn_divisor << " = " << g(r.dt_max, 4)
               << " (recommended), hard limit t_c/" << in.fail_divisor << " = " << g(r.dt_hard, 4)
+              << "\n  damping limit 2/(gamma_n sqrt(R_eff delta_max)) = " << g(r.dt_damping, 4)
               << "\n";
     if (dt)
       std::cout << "  dt = " << *dt << ": " << g(r.contact_time / *dt, 3)

@@ -7,6 +7,7 @@
 #include <gsl/gsl_sf_gamma.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace csd {
@@ -109,9 +110,15 @@ ContactResult contact(const ContactInput &in) {
       r.restitution = 1;
     }
   }
+  // The dashpot alone, v' = -c v with c = gamma_n (Hooke) or gamma_n sqrt(R_eff delta) (Hertz,
+  // largest at the deepest overlap), is integrated stably by velocity Verlet only for c dt < 2.
+  const double c = in.model == ContactModel::Hooke
+      ? in.gamma_n
+      : in.gamma_n * std::sqrt(r.reff * r.delta_max);
+  r.dt_damping = c > 0 ? 2 / c : std::numeric_limits<double>::infinity();
   const double tc = std::min(r.contact_time, r.contact_time_undamped);
-  r.dt_max = tc / in.warn_divisor;
-  r.dt_hard = tc / in.fail_divisor;
+  r.dt_max = std::min(tc / in.warn_divisor, r.dt_damping / in.warn_divisor);
+  r.dt_hard = std::min(tc / in.fail_divisor, r.dt_damping);
   return r;
 }
 

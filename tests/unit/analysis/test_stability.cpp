@@ -111,6 +111,30 @@ TEST(Stability, Classification) {
   EXPECT_DOUBLE_EQ(csd::contact(in).dt_max, r.contact_time / 100);
 }
 
+// The dashpot's own limit: velocity Verlet on v' = -c v is stable for c dt < 2; with strong
+// damping it, not the contact time, bounds the time step.
+TEST(Stability, DampingLimit) {
+  csd::ContactInput in;
+  in.model = csd::ContactModel::Hooke;
+  in.kn = 1e4;
+  in.gamma_n = 50;
+  const auto hooke = csd::contact(in);
+  EXPECT_DOUBLE_EQ(hooke.dt_damping, 2.0 / 50);
+  in.model = csd::ContactModel::Hertz;
+  in.kn = 2e8;
+  in.gamma_n = 1e4;
+  in.v = 1;
+  const auto hertz = csd::contact(in);
+  EXPECT_DOUBLE_EQ(hertz.dt_damping, 2.0 / (1e4 * std::sqrt(hertz.reff * hertz.delta_max)));
+  EXPECT_DOUBLE_EQ(hertz.dt_hard,    // the contact time binds
+                   std::min(hertz.contact_time, hertz.contact_time_undamped) / csd::kDtFailDivisor);
+  in.kn = 1e3;    // very soft and heavily damped: now the dashpot binds
+  in.gamma_n = 3e4;
+  const auto soft = csd::contact(in);
+  EXPECT_DOUBLE_EQ(soft.dt_hard, soft.dt_damping);
+  EXPECT_DOUBLE_EQ(soft.dt_max, soft.dt_damping / csd::kDtWarnDivisor);
+}
+
 TEST(Stability, BadInput) {
   csd::ContactInput in;
   in.model = csd::ContactModel::Hooke;
