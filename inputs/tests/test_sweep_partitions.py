@@ -18,7 +18,8 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Checks, SWEEP, find_lmp, read_kv, read_series, workdir  # noqa: E402
+from common import (Checks, IN_SILO, SWEEP, find_lmp, read_kv, read_series,  # noqa: E402
+                    workdir)
 
 ROWS = [(1, "triangle", "6", "3.2", 11), (2, "none", "6", "0", 12)]
 VARS = "ngrains=200 tmax=6"
@@ -55,6 +56,12 @@ def main():
         c.check("-np 2" in cmdline and "-partition 2x1" in cmdline,
                 f"batch command: {cmdline[2:].strip()[:140]}")
         c.check("Running on 2 partitions" in ulog, "universe log: running on 2 partitions")
+        drv = open(os.path.join(batches[0], "driver.in")).read()
+        snaps = glob.glob(os.path.join(runs, "sweep", "inputs", "in.silo.*"))
+        c.check(len(snaps) == 1 and open(snaps[0], "rb").read() == open(IN_SILO, "rb").read()
+                and snaps[0] in drv,
+                "the partitions read a snapshot of in.silo (LAMMPS re-reads its input at "
+                "every jump: editing inputs/in.silo cannot reach running scenes)")
     names = []
     for i, sh, W, L, seed in ROWS:
         name = f"none_W{W}_s{seed}" if sh == "none" else f"{sh}_W{W}_L{L}_s{seed}"
