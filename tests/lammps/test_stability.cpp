@@ -76,20 +76,15 @@ double hertz_contact_time(double kn, double v) {
 
 } // namespace
 
-TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffness) {
-  const Collision c = head_on(2e8, 0.0, 1.0, 200);
-  std::printf("kn=2e8: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n",
-              c.contact_time / hertz_contact_time(2e8, 1.0), c.ke_ratio - 1);
-  EXPECT_NEAR(c.contact_time / hertz_contact_time(2e8, 1.0), 1.0, 0.01);
-  EXPECT_NEAR(c.ke_ratio, 1.0, 1e-6);
-}
-
-TEST(Collision, UndampedHertzContactTimeAndEnergyHundredTimesStiffer) {
-  const Collision c = head_on(2e10, 0.0, 1.0, 200);
-  std::printf("kn=2e10: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n",
-              c.contact_time / hertz_contact_time(2e10, 1.0), c.ke_ratio - 1);
-  EXPECT_NEAR(c.contact_time / hertz_contact_time(2e10, 1.0), 1.0, 0.01);
-  EXPECT_NEAR(c.ke_ratio, 1.0, 1e-6);
+TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer)
+{
+  for (const double kn : {2e8, 2e10}) {
+    const Collision c = head_on(kn, 0.0, 1.0, 200);
+    std::printf("kn=%g: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n", kn,
+                c.contact_time / hertz_contact_time(kn, 1.0), c.ke_ratio - 1);
+    EXPECT_NEAR(c.contact_time / hertz_contact_time(kn, 1.0), 1.0, 0.01) << "kn = " << kn;
+    EXPECT_NEAR(c.ke_ratio, 1.0, 1e-6) << "kn = " << kn;
+  }
 }
 
 TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
