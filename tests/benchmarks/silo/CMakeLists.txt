@@ -1,4 +1,4 @@
 # The silo benchmark's log summariser (run by tests/benchmarks/silo/run.sh, not by ctest).
 add_executable(bench_summary bench_summary.cpp)
-target_link_libraries(bench_summary PRIVATE csd nlohmann_json::nlohmann_json)
+target_link_libraries(bench_summary PRIVATE csd)    # csd brings nlohmann_json
 silo_warnings(bench_summary)

@@ -1,7 +1,7 @@
 // Summary of the silo benchmark: reads the LAMMPS logs of the alternating plugin (A) and stock (B)
 // runs and of the parallel runs, and writes docs/results/performance.json. All speeds come from
 // the logs' own "Loop time" lines and timing breakdowns, in one benchmark session.
-//   bench_summary OUT.json DT PLUGIN_FIX_SHARE A1.log B1.log [A2.log B2.log ...] \
+//   bench_summary OUT.json DT PLUGIN_FIX_SHARE A1.log B1.log [A2.log B2.log ...]
 //                 --np1 LOG --np2 LOG --partitions LOG0 LOG1 --series A.series B.series
 // The series (fix ave/time: time, outflow, Fy) give each scene's discharge and mean load.
 #include "csd/avetime.h"

@@ -53,13 +53,14 @@ run np2 "$lmp_silo" in.plugin mpirun --oversubscribe -np 2
   -screen none -nocite)
 
 # the plugin fixes' share of the loop: perf samples (cpu-clock) in their code
-perf record -q -e cpu-clock -F 499 -o "$work/perf.data" -- \
+perf record -q -e cpu-clock:u -F 499 -o "$work/perf.data" -- \
   bash -c "cd '$here' && '$lmp_silo' -in in.plugin -var restart '$restart' -var kn 2e8 \
     -var dt '$dt' -var steps '$steps' -var nout '$nout' -var out '$work/perf' \
     -log '$work/perf.log' -screen none -nocite" 2>/dev/null
 perf report -q -i "$work/perf.data" --stdio --sort symbol 2>/dev/null > "$work/perf.txt"
-share=$(awk '/Fix(Obstacle|Outflow|Stability|FreezeSilo)::/ {gsub("%", "", $1); s += $1}
-  END {printf "%.4f", s / 100}' "$work/perf.txt")
+# share of the user-space samples (the loop dominates a long run; start-up is a few %)
+share=$(awk '$2 == "[.]" {gsub("%", "", $1); all += $1; if ($3 ~ /Fix(Obstacle|Outflow|Stability|FreezeSilo)::/) s += $1}
+  END {printf "%.4f", s / all}' "$work/perf.txt")
 echo "bench: plugin fixes' share of the samples: $share; top symbols:" >&2
 head -n 12 "$work/perf.txt" >&2
 
