@@ -10,10 +10,11 @@ target_compile_definitions(silo_testlib PUBLIC
   SILO_LMP_SILO="$<TARGET_FILE:lmp_silo>"
   SILO_PLUGIN_SO="$<TARGET_FILE:siloplugin>"
   SILO_PLUGIN_LMP="${SILO_PLUGIN_LMP}"
-  SILO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  SILO_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+  SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 silo_warnings(silo_testlib)
 
-foreach(t test_obstacle test_outflow test_processes test_stability test_computes)
+foreach(t test_obstacle test_outflow test_processes test_stability test_extremes test_computes)
   add_executable(${t} ${t}.cpp)
   silo_lammps_headers(${t})
   target_link_libraries(${t} PRIVATE silo_testlib)
