@@ -100,7 +100,8 @@ void FixOutflow::post_integrate() {
   const int nlocal = atom->nlocal;
   const double step = static_cast<double>(update->ntimestep);
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit) || stepcounted[i] >= 0.0 || x[i][1] >= yexit) continue;
+    // most grains are above the plane: test that first, it is the one array read they need
+    if (x[i][1] >= yexit || !(mask[i] & groupbit) || stepcounted[i] >= 0.0) continue;
     if (xrange_flag && (x[i][0] < xlo || x[i][0] > xhi)) continue;
     stepcounted[i] = step;
     pending[0] += 1.0;

@@ -3,6 +3,9 @@
 // the logs' own "Loop time" lines and timing breakdowns, in one benchmark session.
 //   bench_summary OUT.json DT PLUGIN_FIX_SHARE A1.log B1.log [A2.log B2.log ...]
 //                 --np1 LOG --np2 LOG --partitions LOG0 LOG1 --series A.series B.series
+//                 --instructions IR_PLUGIN IR_STOCK IR_PLUGIN_FIXES STEPS
+// The instruction counts (callgrind, time-step loop only) give ratios that do not depend on the
+// machine's load; the wall times are what a user sees.
 // The series (fix ave/time: time, outflow, Fy) give each scene's discharge and mean load.
 #include "csd/avetime.h"
 #include "csd/log.h"
@@ -60,7 +63,8 @@ int main(int argc, char **argv)
   };
   if (a.size() < 6) {
     std::cerr << "usage: bench_summary OUT.json DT PLUGIN_FIX_SHARE A.log B.log ... --np1 LOG "
-                 "--np2 LOG --partitions LOG0 LOG1 --series A.series B.series\n";
+                 "--np2 LOG --partitions LOG0 LOG1 --series A.series B.series --instructions IR_A IR_B "
+                 "IR_FIXES STEPS\n";
     return 2;
   }
   const std::string out = a[0];
@@ -90,6 +94,10 @@ int main(int argc, char **argv)
   const double single = np1.time_units / np1.seconds;    // simulated time per wall second
   const auto [out_a, fy_a] = discharge_and_load(value_after("--series", 1));
   const auto [out_b, fy_b] = discharge_and_load(value_after("--series", 2));
+  const double ir_a = std::stod(value_after("--instructions", 1));
+  const double ir_b = std::stod(value_after("--instructions", 2));
+  const double ir_fix = std::stod(value_after("--instructions", 3));
+  const double ir_steps = std::stod(value_after("--instructions", 4));
   nlohmann::json j = {
       {"speedup_vs_stock", tb / ta},
       {"plugin_fix_share", fix_share},
@@ -101,6 +109,10 @@ int main(int argc, char **argv)
       {"atoms", A.front().atoms},
       {"dt", dt},
       {"alternating_pairs", pairs},
+      {"speedup_vs_stock_instructions", ir_b / ir_a},
+      {"plugin_fix_share_instructions", ir_fix / ir_a},
+      {"plugin_instructions_per_atom_step", ir_a / (ir_steps * A.front().atoms)},
+      {"stock_instructions_per_atom_step", ir_b / (ir_steps * B.front().atoms)},
       {"plugin_discharged", out_a},
       {"stock_discharged", out_b},
       {"plugin_mean_fy", fy_a},

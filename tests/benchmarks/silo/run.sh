@@ -64,8 +64,29 @@ share=$(awk '$2 == "[.]" {gsub("%", "", $1); all += $1; if ($3 ~ /Fix(Obstacle|O
 echo "bench: plugin fixes' share of the samples: $share; top symbols:" >&2
 head -n 12 "$work/perf.txt" >&2
 
+# instructions of the time-step loop (Verlet::run) under callgrind: the same for a loaded and an
+# idle machine, so the plugin/stock ratio does not depend on what else runs here
+cg_steps=${CG_STEPS:-2000}
+for scene in plugin stock; do
+  bin=$lmp_silo
+  [[ $scene == stock ]] && bin=lmp
+  (cd "$here" && valgrind -q --tool=callgrind --toggle-collect='LAMMPS_NS::Verlet::run(int)' \
+    --callgrind-out-file="$work/cg.$scene" "$bin" -in "in.$scene" -var restart "$restart" \
+    -var kn 2e8 -var dt "$dt" -var steps "$cg_steps" -var nout "$nout" -var out "$work/cg$scene" \
+    -log none -screen none -nocite)
+  callgrind_annotate "$work/cg.$scene" 2>/dev/null > "$work/cg.$scene.txt"
+done
+ir() { awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}' "$1"; }
+ir_plugin=$(ir "$work/cg.plugin.txt")
+ir_stock=$(ir "$work/cg.stock.txt")
+ir_fixes=$(awk '/Fix(Obstacle|Outflow|Stability|FreezeSilo)::/ {gsub(",", "", $1); s += $1} END {print s + 0}' \
+  "$work/cg.plugin.txt")
+echo "bench: loop instructions ($cg_steps steps): plugin $ir_plugin, stock $ir_stock, plugin fixes $ir_fixes" >&2
+head -n 30 "$work/cg.plugin.txt" | tail -n 14 >&2
+
 "$build/tests/benchmarks/silo/bench_summary" "$top/docs/results/performance.json" "$dt" "$share" \
   "${logs[@]}" --np1 "$work/np1.log" --np2 "$work/np2.log" \
   --partitions "$work/part.plog.0" "$work/part.plog.1" \
-  --series "$work/A1.series.txt" "$work/B1.series.txt"
+  --series "$work/A1.series.txt" "$work/B1.series.txt" \
+  --instructions "$ir_plugin" "$ir_stock" "$ir_fixes" "$cg_steps"
 echo "bench: logs and profiles in $work" >&2
