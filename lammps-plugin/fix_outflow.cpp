@@ -39,6 +39,9 @@ FixOutflow::FixOutflow(LAMMPS *lmp, int narg, char **arg)
       ddelete = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (ddelete < 0.0) error->all(FLERR, "fix outflow: delete depth dy must not be negative");
       delete_flag = 1;
+      // removing atoms in pre_exchange moves others' slots: the pair's contact-history fix must
+      // come first, and LAMMPS checks that order for fixes that say so
+      pre_exchange_migrate = 1;
       iarg += 2;
     } else if (kw == "xrange") {
       if (iarg + 2 >= narg) error->all(FLERR, "fix outflow: keyword xrange needs x1 x2");
