@@ -34,7 +34,11 @@ pluginlmp() {
   local src build
   src=$(srcdir)
   build=$cache/lmp-plugin
-  if [[ -x $build/lmp ]] && "$build/lmp" -h | grep -q PLUGIN; then echo "$build/lmp"; return; fi
+  # (the help text is captured first: grep -q closing the pipe early would fail under pipefail)
+  if [[ -x $build/lmp ]] && [[ $("$build/lmp" -h 2>/dev/null) == *PLUGIN* ]]; then
+    echo "$build/lmp"
+    return
+  fi
   log "building LAMMPS with PLUGIN and GRANULAR in $build (about five minutes on two cores)"
   # Same configuration as Debian's liblammps where it changes the ABI: MPI, smallbig, no exceptions,
   # so one siloplugin.so compiled against these headers loads into both.
