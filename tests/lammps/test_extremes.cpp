@@ -47,6 +47,13 @@ void expect_finite(const Scene &s) {
   EXPECT_EQ(s.series.find("inf"), std::string::npos);
 }
 
+// The scene ran to its end: exit 0, a status in <out>.done, a finite series.
+void expect_completed(const Scene &s) {
+  EXPECT_EQ(s.result.status, 0) << s.result.output;
+  EXPECT_NE(s.done.count("status"), 0u);
+  expect_finite(s);
+}
+
 } // namespace
 
 TEST(Extremes, ClosedExitGivesNoFlowAndAClog) {
@@ -90,9 +97,7 @@ TEST(Extremes, ObstacleTouchingASideWallRuns) {
 
 TEST(Extremes, VeryFrictionalGrainsRunAndFrictionlessOnesNeverSettle) {
   const Scene rough = silo("-var shape circle -var W 6 -var L 6.3 -var mu 1");
-  ASSERT_EQ(rough.result.status, 0) << rough.result.output;
-  EXPECT_NE(rough.done.count("status"), 0u);
-  expect_finite(rough);
+  expect_completed(rough);
   // without friction the poured grains keep sliding over the floor and one another: the fill
   // never reaches the kinetic-energy threshold, and the scene stops saying so
   const Scene smooth = silo("-var shape circle -var W 6 -var L 6.3 -var mu 0");
@@ -103,9 +108,7 @@ TEST(Extremes, VeryFrictionalGrainsRunAndFrictionlessOnesNeverSettle) {
 
 TEST(Extremes, UndampedGrainsSettleByFrictionAndRun) {
   const Scene s = silo("-var shape circle -var W 6 -var L 6.3 -var gamma_n 0 -var gamma_t 0");
-  ASSERT_EQ(s.result.status, 0) << s.result.output;
-  EXPECT_NE(s.done.count("status"), 0u);
-  expect_finite(s);
+  expect_completed(s);
 }
 
 TEST(Extremes, TenTimesTheGrainsRun) {
