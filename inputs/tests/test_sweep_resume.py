@@ -26,6 +26,7 @@ from common import Checks, SWEEP, find_lmp, read_kv, read_series, workdir  # noq
 
 SCENE = "circle_W6_L3.2_s3"
 VARS = "ngrains=300 tmax=16 tchunk=4"
+CHUNK_ROWS = 40  # series rows per restart chunk: tchunk / tout = 4 / 0.1
 
 
 def sweep_cmd(grid, runs, lmp):
@@ -45,11 +46,13 @@ def wait_until(cond, timeout):
     while time.time() - t0 < timeout:
         if cond():
             return True
-        time.sleep(0.05)
+        time.sleep(0.02)
     return False
 
 
 def latest_restart(d):
+    if not os.path.isdir(d):
+        return -1
     steps = [int(f.split(".")[2]) for f in os.listdir(d)
              if f.startswith("scene.restart.") and f.count(".") == 2]
     return max(steps) if steps else -1
@@ -82,13 +85,33 @@ def descendants(pid):
     return out
 
 
+def rows_after(d, step):
+    """Series rows (final or part file) written after the given step."""
+    n = 0
+    for name in ("scene.series.txt", "scene.series.part.txt"):
+        try:
+            for l in open(os.path.join(d, name)).read().splitlines():
+                f = l.split()
+                n += bool(f) and not l.startswith("#") and f[0].isdigit() and int(f[0]) > step
+        except OSError:
+            pass
+    return n
+
+
+def mid_chunk(d, prog, tmin):
+    """Past tmin, and the newest restart is followed by a few rows but far from the next one
+    (a chunk is CHUNK_ROWS rows): the signal then lands between two restarts on any machine
+    speed, instead of after a fixed sleep that a fast machine outruns."""
+    k = rows_after(d, latest_restart(d))
+    return progress_time(prog) >= tmin and latest_restart(d) >= 0 and 1 <= k <= CHUNK_ROWS // 2
+
+
 def interrupt(c, cmd, d, tmin, sig, label):
     """Start the sweep, wait until the scene is past tmin and inside the next chunk, signal."""
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                          start_new_session=True)
     prog = os.path.join(d, "scene.progress.txt")
-    ok = wait_until(lambda: progress_time(prog) >= tmin, 180)
-    time.sleep(0.35)  # into the next chunk: rows after the last restart
+    ok = wait_until(lambda: mid_chunk(d, prog, tmin), 180)
     if sig == signal.SIGKILL:  # the runner and its LAMMPS (own session) die at once
         below = descendants(p.pid)
         os.kill(p.pid, signal.SIGKILL)
