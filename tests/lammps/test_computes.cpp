@@ -1,6 +1,7 @@
-// compute obstacle/profile and compute silo/exit: grains at rest on a known bin of a bar and of a
-// circle, grains at known positions across the exit, the bins' sum against the obstacle fix's
-// force in a flowing scene, 1 against 2 MPI ranks, and bad arguments.
+// compute obstacle/profile and compute silo/exit: grains at rest on a known bin of a bar, of a
+// circle's top and side and of an inclined edge, grains at known positions across the exit, the
+// bins' sum against the obstacle fix's force in a flowing scene, 1 against 2 MPI ranks, and bad
+// arguments.
 #include "silo_test.h"
 
 #include "compute.h"
@@ -57,6 +58,19 @@ void expect_only_bin(const std::vector<std::vector<double>> &p, size_t bin, doub
   }
 }
 
+// Put a grain at rest in the groove over obstacle grains a and b (local indices), touching both;
+// the groove lies on the side to the left of the direction a -> b.
+void grain_in_groove(Lammps &l, int a, int b) {
+  const auto *atom = l.lmp->atom;
+  const double ex = atom->x[b][0] - atom->x[a][0], ey = atom->x[b][1] - atom->x[a][1];
+  const double gap = std::hypot(ex, ey), up = std::sqrt(1.0 - 0.25 * gap * gap);
+  const double gx = 0.5 * (atom->x[a][0] + atom->x[b][0]) - up * ey / gap;
+  const double gy = 0.5 * (atom->x[a][1] + atom->x[b][1]) + up * ex / gap;
+  char line[100];
+  std::snprintf(line, sizeof(line), "create_atoms 1 single %.17g %.17g 0", gx, gy);
+  l.cmd(line);
+}
+
 } // namespace
 
 TEST(ObstacleProfile, GrainAtRestOnABarLoadsItsBin) {
@@ -109,13 +123,7 @@ TEST(ObstacleProfile, GrainAtRestOnAnInclinedEdgeGivesMgCosTheta) {
     if (atom->x[i][0] > 19.0 && (b < 0 || atom->x[i][0] < atom->x[b][0])) b = i;
   }
   ASSERT_TRUE(a >= 0 && b >= 0);
-  const double ex = atom->x[b][0] - atom->x[a][0], ey = atom->x[b][1] - atom->x[a][1];
-  const double gap = std::hypot(ex, ey), up = std::sqrt(1.0 - 0.25 * gap * gap);
-  const double gx = 0.5 * (atom->x[a][0] + atom->x[b][0]) - up * ey / gap;
-  const double gy = 0.5 * (atom->x[a][1] + atom->x[b][1]) + up * ex / gap;
-  char line[100];
-  std::snprintf(line, sizeof(line), "create_atoms 1 single %.17g %.17g 0", gx, gy);
-  l.cmd(line);
+  grain_in_groove(l, a, b);
   motion(l, 1e-4);
   l.cmd("compute prof all obstacle/profile obs 3\nrun 1200000");
   const auto p = compute_array(l, "prof");
@@ -123,6 +131,79 @@ TEST(ObstacleProfile, GrainAtRestOnAnInclinedEdgeGivesMgCosTheta) {
   EXPECT_GT(p[2][Y], 8.0);
   // still creeping in its shallow groove at 1e-4 m g: m g cos(theta) is 2.5e-3 m g below m g
   expect_only_bin(p, 2, -GRAIN_MASS * 14.0 / len, GRAIN_MASS * 1.0 / len, 5e-4 * GRAIN_MASS);
+}
+
+// A frictionless grain at rest in the groove between two outline grains of a circle, about 12
+// degrees right of the top: each contact pushes along the line of centres u_i with the magnitude
+// F_i that the statics of the grain fix (F_1 u_1 + F_2 u_2 = m g y), and the profile projects it
+// on the outward normal n_i (radial) and the tangent (counter-clockwise) at its own grain. The
+// two grains lie either side of a bin edge (16 bins of 22.5 degrees, bin 0 centred on the
+// bottom), so each bin holds one contact's force; together they carry m g, f.n ~ -m g cos(theta);
+// the grain itself counts once, in the bin of its deeper contact.
+TEST(ObstacleProfile, GrainAtRestOnACircleSideLoadsTheBinsOfItsContacts) {
+  Lammps l;
+  l.cmd(silo_header());
+  l.cmd("pair_style gran/hertz/history 2e5 NULL 158 NULL 0.0 1\npair_coeff * *"); // mu = 0
+  l.cmd("group obs empty\nfix obs obs obstacle circle 17 6 8 type 2"); // centre (17, 10), R 3.5
+  auto *atom = l.lmp->atom;
+  // angle right of the top (clockwise) of grain i, and the two grains either side of 12 degrees
+  auto angle = [&](int i) { return std::atan2(atom->x[i][0] - 17.0, atom->x[i][1] - 10.0); };
+  const double aim = 12.0 * M_PI / 180.0;
+  int a = -1, b = -1;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (angle(i) <= aim && (a < 0 || angle(i) > angle(a))) a = i;
+    if (angle(i) > aim && (b < 0 || angle(i) < angle(b))) b = i;
+  }
+  ASSERT_TRUE(a >= 0 && b >= 0);
+  grain_in_groove(l, a, b); // a -> b runs clockwise, with the outside on its left
+  const auto ta = atom->tag[a], tb = atom->tag[b], tg = atom->tag[atom->nlocal - 1];
+  motion(l, 1e-4);
+  // the frictionless grain rocks in its groove with next to no damping from the contacts: a drag
+  // (zero at rest, so the statics keep) brings it to rest
+  l.cmd("fix drag flow viscous 1.0\ncompute prof all obstacle/profile obs 16\nrun 200000");
+  const auto p = compute_array(l, "prof");
+  a = atom->map(ta), b = atom->map(tb); // the run may have sorted the atoms
+  const int g = atom->map(tg);
+  ASSERT_LT(std::hypot(atom->v[g][0], atom->v[g][1]), 1e-8) << "the grain is not at rest";
+
+  // the statics: F_a u_a + F_b u_b = (0, m g) by Cramer's rule
+  double u[2][2];
+  for (int k = 0; k < 2; k++) {
+    const int i = k ? b : a;
+    const double dx = atom->x[g][0] - atom->x[i][0], dy = atom->x[g][1] - atom->x[i][1];
+    u[k][0] = dx / std::hypot(dx, dy), u[k][1] = dy / std::hypot(dx, dy);
+  }
+  const double det = u[0][0] * u[1][1] - u[1][0] * u[0][1];
+  const double F[2] = {-u[1][0] * GRAIN_MASS / det, u[0][0] * GRAIN_MASS / det};
+  std::vector<double> fn(16, 0.0), ft(16, 0.0);
+  std::vector<int> nc(16, 0), contact_bin(2);
+  double fn_total = 0.0;
+  for (int k = 0; k < 2; k++) {
+    const double th = angle(k ? b : a);
+    const double n[2] = {std::sin(th), std::cos(th)}, t[2] = {-n[1], n[0]};
+    const double from_bottom = M_PI - th; // counter-clockwise from the bottom
+    const int bin = static_cast<int>(std::floor(from_bottom / (M_PI / 8.0) + 0.5)) % 16;
+    fn[bin] -= F[k] * (u[k][0] * n[0] + u[k][1] * n[1]);
+    ft[bin] -= F[k] * (u[k][0] * t[0] + u[k][1] * t[1]);
+    contact_bin[k] = bin;
+    fn_total -= F[k] * (u[k][0] * n[0] + u[k][1] * n[1]);
+  }
+  ASSERT_EQ(std::min(contact_bin[0], contact_bin[1]), 7) << "the contacts are not in bins 7, 8";
+  ASSERT_EQ(std::max(contact_bin[0], contact_bin[1]), 8) << "the contacts are not in bins 7, 8";
+  nc[contact_bin[F[1] > F[0]]] = 1; // counted once, where it presses hardest (overlaps most)
+  double fx = 0.0, fy = 0.0;
+  for (int bin = 0; bin < 16; bin++) {
+    EXPECT_NEAR(p[bin][FN], fn[bin], 1e-6 * GRAIN_MASS) << "bin " << bin;
+    EXPECT_NEAR(p[bin][FT], ft[bin], 1e-6 * GRAIN_MASS) << "bin " << bin;
+    EXPECT_EQ(p[bin][NC], nc[bin]) << "bin " << bin;
+    fx += p[bin][FX], fy += p[bin][FY];
+  }
+  EXPECT_NEAR(fx, 0.0, 1e-6 * GRAIN_MASS);
+  EXPECT_NEAR(fy, -GRAIN_MASS, 1e-6 * GRAIN_MASS);
+  // each grain's normal is a few degrees off the groove's: f.n is m g cos(theta) to ~2 %
+  const double theta = std::atan2(atom->x[g][0] - 17.0, atom->x[g][1] - 10.0);
+  EXPECT_NEAR(theta, aim, 0.05);
+  EXPECT_NEAR(fn_total, -GRAIN_MASS * std::cos(theta), 0.03 * GRAIN_MASS);
 }
 
 TEST(ObstacleProfile, BinsAddUpToTheFixForceInAFlowingScene) {
