@@ -15,7 +15,9 @@ Checks, per shape:
     f_out[2] + 4 obstacle columns (f_obs[1..4]; v_noobs_* for none, all zero), the first row
     is step 0 at time 0 with nothing counted, time = step*dt, rows every tout = 0.1, the
     count never decreases and grains have left (count > 0) by the end;
-  - grains touch the obstacle (f_obs[4] > 0 with a non-zero force) unless none.
+  - grains touch the obstacle (f_obs[4] > 0 with a non-zero force) unless none;
+  - with profiles on (circle, triangle, none): the load profile (not for none) and the exit
+    profile, one block per tprof with the asked bins; without: no such files.
 Runtime: about 35 s of CPU on one core. Work files go to a temporary directory ($SILO_TEST_TMP),
 removed when every check passed unless $SILO_TEST_KEEP is set.
 """
@@ -29,6 +31,46 @@ from common import (Checks, IN_SILO, SHAPES, find_lmp, read_dump, read_kv,  # no
 
 W, L, YEXIT, XEXIT = 6, 3.2, 0.0, 17.0
 TOL = 1e-9
+PROFILED = ("circle", "triangle", "none")  # the optional profile outputs on; off for the rest
+PROFILE_VARS = ["-var", "profiles", "12", "-var", "tprof", "2"]
+
+
+def read_blocks(path):
+    """fix ave/time mode vector file: [(step, [rows])]."""
+    blocks = []
+    for line in open(path):
+        f = line.split()
+        if not f or line.startswith("#"):
+            continue
+        if len(f) == 2:
+            blocks.append((int(f[0]), []))
+        else:
+            blocks[-1][1].append([float(v) for v in f[1:]])
+    return blocks
+
+
+def check_profiles(c, d, shape, style):
+    """The profile files exist exactly when asked, with one block per tprof of the right rows."""
+    prof, ex = os.path.join(d, "scene.profile.txt"), os.path.join(d, "scene.exit.txt")
+    if shape not in PROFILED:
+        c.check(not os.path.exists(prof) and not os.path.exists(ex),
+                f"{shape}: no profile files unless asked")
+        return
+    dt_steps = None
+    if style == "none":
+        c.check(not os.path.exists(prof), f"{shape}: no obstacle, no load profile")
+    else:
+        b = read_blocks(prof)
+        c.check(len(b) == 2 and all(len(r) == 12 and all(len(x) == 8 for x in r) for _, r in b)
+                and any(x[3] < 0 for x in b[-1][1]),
+                f"{shape}: load profile, 2 blocks (t = 2, 4) of 12 bins x 8 columns, loaded bins")
+        dt_steps = [s for s, _ in b]
+    e = read_blocks(ex)
+    xs = [x[0] for x in e[0][1]] if e else []
+    c.check(len(e) == 2 and all(len(r) == 12 for _, r in e) and
+            all(abs(x - (XEXIT - 0.5 * W + 0.25 + 0.5 * k)) < 1e-9 for k, x in enumerate(xs)) and
+            all(x[2] < 0.0 for x in e[-1][1]) and (dt_steps in (None, [s for s, _ in e])),
+            f"{shape}: exit profile, 2 blocks of 12 cells centred across the exit, grains falling")
 
 
 def main():
@@ -43,7 +85,8 @@ def main():
         r = run([lmp, "-in", IN_SILO, "-log", "scene.boot.log", "-screen", "none",
                  "-var", "shape", shape, "-var", "W", str(W), "-var", "L", str(L),
                  "-var", "ngrains", "250", "-var", "tmax", "4", "-var", "seed", "7",
-                 "-var", "out", "scene"], cwd=d, timeout=300)
+                 "-var", "out", "scene"] + (PROFILE_VARS if shape in PROFILED else []),
+                cwd=d, timeout=300)
         if not c.check(r.returncode == 0 and os.path.exists(os.path.join(d, "scene.done")),
                        f"{shape}: LAMMPS ran to the end (rc {r.returncode}, scene.done)"):
             print(r.stdout[-2000:], r.stderr[-2000:])
@@ -105,6 +148,7 @@ def main():
         counts = [r[2] for r in rows]
         c.check(all(b >= a for a, b in zip(counts, counts[1:])) and counts[-1] > 0,
                 f"{shape}: discharge started: {counts[-1]:g} grains out, count never decreases")
+        check_profiles(c, d, shape, style)
         if style == "none":
             c.check(all(r[4:8] == [0, 0, 0, 0] for r in rows), f"{shape}: obstacle columns 0")
         else:
