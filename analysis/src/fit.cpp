@@ -67,9 +67,20 @@ AutocorrTime integrated_autocorr_time(const std::vector<double> &rho, double c) 
   return a;
 }
 
-LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
-                 std::size_t end) {
+namespace {
+
+// The OLS part of both fits: slope, intercept, their naive errors, r and the residuals. The
+// weights w_i = (t_i - tbar)/Sxx give the slope as sum_i w_i y_i.
+struct Ols {
   LineFit f;
+  std::vector<double> w, e; // slope weights (1 per unit of t^2), residuals (unit of y)
+  double sxx = 0;
+};
+
+Ols ols(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+        std::size_t end) {
+  Ols o;
+  LineFit &f = o.f;
   if (end > t.size() || end > y.size() || begin > end) throw AnalysisError("fit_line: bad range.");
   f.n = end - begin;
   if (f.n < 3)
@@ -93,35 +104,83 @@ LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std
   }
   tbar /= static_cast<double>(f.n);
   ybar /= static_cast<double>(f.n);
-  double sxx = 0, syy = 0, sxy = 0;
-  std::vector<double> e(f.n), z(f.n);
+  double syy = 0, sxy = 0;
+  o.w.resize(f.n);
+  o.e.resize(f.n);
   for (std::size_t i = 0; i < f.n; ++i) {
     const double dx = tp[i] - tbar, dy = yp[i] - ybar;
-    sxx += dx * dx;
+    o.sxx += dx * dx;
     syy += dy * dy;
     sxy += dx * dy;
-    e[i] = yp[i] - (c0 + c1 * tp[i]);
-    z[i] = dx * e[i];
+    o.w[i] = dx;
+    o.e[i] = yp[i] - (c0 + c1 * tp[i]);
   }
-  f.r = syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+  for (auto &v : o.w)
+    v /= o.sxx;
+  f.r = syy > 0 ? sxy / std::sqrt(o.sxx * syy) : 0.0;
   f.residual_rms = std::sqrt(sumsq / static_cast<double>(f.n));
-  if (sumsq <= 0) { // an exact line: nothing to correct
-    f.slope_err = 0;
-    return f;
+  f.slope_err = f.slope_err_ols;
+  return o;
+}
+
+// The variance of sum_j z_j for a stationary noise whose autocorrelation is that of eps, by the
+// lag covariances of z up to Sokal's window (of |rho| when `absolute`), divided by the
+// first-order bias of `fitted` absorbed parameters. Sets tau_int, window, reliable and slope_err (never below the OLS error).
+void hac_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps,
+               int fitted, bool absolute) {
+  const auto rho = autocorrelation(eps);
+  AutocorrTime at = integrated_autocorr_time(rho);
+  if (absolute) {
+    // Anticorrelated noise (sub-Poisson increments) drives tau below 1 and Sokal's window to a
+    // lag or two, before the correlation has died out: the window then follows the range of
+    // |rho| instead, 1 + 2 sum |rho(k)| in place of tau.
+    std::vector<double> mag(rho.size());
+    std::transform(rho.begin(), rho.end(), mag.begin(), [](double r) { return std::fabs(r); });
+    at.window = integrated_autocorr_time(mag).window;
   }
-  const auto at = integrated_autocorr_time(autocorrelation(e));
   f.tau_int = at.tau;
   f.window = at.window;
   const auto cz = lag_sums(z);
   double v = cz[0];
   for (std::size_t k = 1; k <= at.window && k < cz.size(); ++k)
     v += 2 * cz[k];
-  const double nd = static_cast<double>(f.n);
-  const double bias = 1.0 - 2.0 * (2.0 * static_cast<double>(at.window) + 1.0) / nd;
+  const double nd = static_cast<double>(z.size());
+  const double bias = 1.0 - fitted * (2.0 * static_cast<double>(at.window) + 1.0) / nd;
   f.reliable = nd >= kMinCorrelationTimes * at.tau && bias > 0.5;
-  v = v / (sxx * sxx) / std::max(bias, 0.5);
+  v /= std::max(bias, 0.5);
   f.slope_err = std::max(std::sqrt(std::max(v, 0.0)), f.slope_err_ols);
-  return f;
+}
+
+} // namespace
+
+LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                 std::size_t end) {
+  Ols o = ols(t, y, begin, end);
+  if (o.f.residual_rms <= 0) { // an exact line: nothing to correct
+    o.f.slope_err = 0;
+    return o.f;
+  }
+  std::vector<double> z(o.f.n);
+  for (std::size_t i = 0; i < o.f.n; ++i)
+    z[i] = o.w[i] * o.e[i];
+  hac_error(o.f, z, o.e, 2, false);
+  return o.f;
+}
+
+LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                  std::size_t end) {
+  Ols o = ols(t, y, begin, end);
+  const std::size_t n = o.f.n;
+  // increments eps_j = dy_j - b dt_j and their weights v_j = sum_{i >= j} w_i: b - Q = sum v_j eps_j
+  std::vector<double> eps(n - 1), z(n - 1);
+  double tail = 0;
+  for (std::size_t j = n - 1; j >= 1; --j) {
+    tail += o.w[j];
+    eps[j - 1] = (y[begin + j] - y[begin + j - 1]) - o.f.slope * (t[begin + j] - t[begin + j - 1]);
+    z[j - 1] = tail * eps[j - 1];
+  }
+  hac_error(o.f, z, eps, 1, true);
+  return o.f;
 }
 
 } // namespace csd

@@ -50,7 +50,7 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
   r.window = w;
   r.mass_per_grain = s.mass_per_grain;
   r.has_force = s.has_force;
-  r.flow = fit_line(s.t, s.grains, w.begin, w.end);
+  r.flow = fit_count(s.t, s.grains, w.begin, w.end);
   if (s.has_force) r.force = fit_line(s.t, s.F, w.begin, w.end);
   return r;
 }

@@ -44,6 +44,17 @@ inline LineFit fit_line(const std::vector<double> &t, const std::vector<double> 
   return fit_line(t, y, 0, t.size());
 }
 
+// The same OLS slope of a cumulative series y (a count or a discharged mass: a random walk with
+// drift, whose residuals about any line are correlated over the whole window, so fit_line's
+// error would be several times too small). Its error comes from the increments instead: with
+// eps_j = dy_j - b dt_j, b - Q = sum_j v_j eps_j exactly, v_j = sum_{i >= j} w_i, and the
+// variance of that sum is estimated by the same HAC sum over the increments' short correlation
+// (one fitted parameter). tau_int and reliable refer to the increments. Tested: for a Poisson
+// count and for sub-Poisson (anticorrelated) increments the 1-sigma interval covers the true
+// rate in ~68 % of the seeds, where fit_line's error covers ~17 %.
+LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                  std::size_t end);
+
 // Normalised autocorrelation rho(k), k = 0..n-1, of x minus its mean (FFT, O(n log n)).
 std::vector<double> autocorrelation(const std::vector<double> &x);
 

@@ -1,5 +1,6 @@
-// Straight-line fits: exact recovery, white noise, and the coverage of the autocorrelation-
-// corrected error for AR(1) noise (the case the force series is in).
+// Straight-line fits: exact recovery, white noise, the coverage of the autocorrelation-
+// corrected error for AR(1) noise (the case the force series is in), and for cumulative counts
+// (the discharged grains: Poisson, sub-Poisson and bursty increments).
 #include "csd/errors.h"
 #include "csd/fit.h"
 
@@ -126,5 +127,76 @@ INSTANTIATE_TEST_SUITE_P(Phi, Ar1Coverage,
                            return "phi" + std::to_string(int(std::lround(i.param.phi * 100))) +
                                   "_n" + std::to_string(i.param.n);
                          });
+
+// A cumulative count at mean rate `rate` sampled every dt: increments of a Poisson process, of
+// a sub-Poisson one (a Poisson draw minus 0.3 of each of the two before, plus their mean:
+// rho(1), rho(2) = -0.18, -0.25 and a long-time Fano factor 0.16, close to the silo's measured
+// -0.27, -0.26 and 0.11-0.15 at W = 6 d), or of a bursty one (AR(1) with phi 0.8 about the
+// mean). Returns the count at each sample.
+enum class Increments { Poisson, SubPoisson, Bursty };
+
+std::vector<double> count_series(std::size_t n, double rate, double dt, Increments kind,
+                                 std::mt19937_64 &rng) {
+  std::poisson_distribution<int> pois(rate * dt);
+  std::normal_distribution<double> g(0, std::sqrt(rate * dt));
+  std::vector<double> m(n);
+  double c = 0, prev = pois(rng), prev2 = pois(rng), u = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double draw = pois(rng);
+    if (kind == Increments::Poisson) c += draw;
+    if (kind == Increments::SubPoisson) c += draw - 0.3 * (prev + prev2) + 0.6 * rate * dt;
+    if (kind == Increments::Bursty) c += rate * dt + (u = 0.8 * u + g(rng));
+    prev2 = prev, prev = draw;
+    m[i] = c;
+  }
+  return m;
+}
+
+class CountCoverage : public ::testing::TestWithParam<Increments> {};
+
+// A window of 150 time units sampled every 0.1 at 10 grains per time unit (the paper's scene).
+// Over 1000 seeds the count fit's 1-sigma interval must cover the true rate in 68.3 % +- 5 %
+// (binomial scatter 1.5 %). fit_line's error, which treats the count's residuals as a
+// stationary noise, must cover far less (below 40 %): it is several times too small.
+TEST_P(CountCoverage, OneSigmaCoversTrueRate) {
+  const std::size_t n = 1500;
+  const double rate = 10.0;
+  const auto t = ramp(n, 0.1);
+  std::mt19937_64 rng(11 + static_cast<unsigned long>(GetParam()));
+  const int seeds = 1000;
+  int covered = 0, covered_line = 0, reliable = 0;
+  for (int s = 0; s < seeds; ++s) {
+    const auto m = count_series(n, rate, 0.1, GetParam(), rng);
+    const auto f = csd::fit_count(t, m, 0, n);
+    const auto fl = csd::fit_line(t, m);
+    EXPECT_EQ(f.slope, fl.slope); // the same OLS slope, another error
+    covered += std::fabs(f.slope - rate) < f.slope_err;
+    covered_line += std::fabs(fl.slope - rate) < fl.slope_err;
+    reliable += f.reliable;
+  }
+  EXPECT_NEAR(double(covered) / seeds, 0.683, 0.05) << double(covered_line) / seeds;
+  EXPECT_LT(double(covered_line) / seeds, 0.40) << double(covered) / seeds;
+  EXPECT_EQ(reliable, seeds) << "short-correlated increments: the error is reliable";
+}
+
+std::string increments_name(const ::testing::TestParamInfo<Increments> &i) {
+  static const char *const names[] = {"Poisson", "SubPoisson", "Bursty"};
+  return names[static_cast<int>(i.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, CountCoverage,
+                         ::testing::Values(Increments::Poisson, Increments::SubPoisson,
+                                           Increments::Bursty),
+                         increments_name);
+
+TEST(Fit, EvenCountIsAnExactLine) {
+  const auto t = ramp(50, 0.1);
+  std::vector<double> m(50);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    m[i] = 3.0 * static_cast<double>(i); // 30 grains per time unit, no scatter
+  const auto f = csd::fit_count(t, m, 0, m.size());
+  EXPECT_NEAR(f.slope, 30.0, 1e-12);
+  EXPECT_LT(f.slope_err, 1e-12); // round-off only
+}
 
 } // namespace
