@@ -25,7 +25,7 @@ using namespace LAMMPS_NS;
 
 namespace {
 // columns of the array
-enum { S, X, Y, FN, FT, FX, FY, NCONTACT, NCOLS };
+enum { S, X, Y, FN, FT, FX, FY, NCONTACT, NGRAINS, NCOLS };
 // per-bin sums reduced over ranks, in this order
 enum { SUM_FN, SUM_FT, SUM_FX, SUM_FY, SUM_NCONTACT, NSUMS };
 } // namespace
@@ -82,9 +82,14 @@ void ComputeObstacleProfile::init() {
     const SiloShapes::Point p = outline.at(s);
     array[b][S] = s, array[b][X] = p.x, array[b][Y] = p.y;
   }
+  // every rank holds the whole structure's grain list: the per-bin counts need no reduction
   grain_bin.clear();
-  for (size_t k = 0; k < fix->gx.size(); k++)
+  for (int b = 0; b < nbins; b++)
+    array[b][NGRAINS] = 0.0;
+  for (size_t k = 0; k < fix->gx.size(); k++) {
     grain_bin.push_back(bin(outline.locate({fix->gx[k], fix->gy[k]}).s));
+    array[grain_bin.back()][NGRAINS] += 1.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

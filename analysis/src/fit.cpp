@@ -125,9 +125,10 @@ Ols ols(const std::vector<double> &t, const std::vector<double> &y, std::size_t 
 
 // The variance of sum_j z_j for a stationary noise whose autocorrelation is that of eps, by the
 // lag covariances of z up to Sokal's window (of |rho| when `absolute`), divided by the
-// first-order bias of `fitted` absorbed parameters. Sets tau_int, window, reliable and slope_err (never below the OLS error).
-void hac_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps,
-               int fitted, bool absolute) {
+// first-order bias of `fitted` absorbed parameters. Sets tau_int, window, reliable and slope_err
+// (never below the OLS error).
+void hac_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps, int fitted,
+               bool absolute) {
   const auto rho = autocorrelation(eps);
   AutocorrTime at = integrated_autocorr_time(rho);
   if (absolute) {
@@ -171,7 +172,8 @@ LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, st
                   std::size_t end) {
   Ols o = ols(t, y, begin, end);
   const std::size_t n = o.f.n;
-  // increments eps_j = dy_j - b dt_j and their weights v_j = sum_{i >= j} w_i: b - Q = sum v_j eps_j
+  // increments eps_j = dy_j - b dt_j and their weights v_j = sum_{i >= j} w_i: b - Q = sum v_j
+  // eps_j
   std::vector<double> eps(n - 1), z(n - 1);
   double tail = 0;
   for (std::size_t j = n - 1; j >= 1; --j) {

@@ -3,6 +3,7 @@
 #include "csd/errors.h"
 #include "csd/fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -82,9 +83,18 @@ ExitFit fit_exit(const Profile &exit, double xexit, double W) {
 void write_profiles(std::ostream &os, const std::vector<std::string> &labels,
                     const std::vector<Profile> &profiles, bool csv) {
   os << std::setprecision(5);
-  os << (csv ? "label,bin,s,x,y,fn,ft,fx,fy,contacts\n"
-             : "| label | bin | s | x | y | fn | ft | fx | fy | contacts |\n"
-               "|---|---|---|---|---|---|---|---|---|---|\n");
+  const std::size_t ncols = profiles.empty() ? 0 : profiles[0].columns.size();
+  for (const auto &p : profiles)
+    if (p.columns.size() != ncols)
+      throw InputError("the profiles have different columns (" + std::to_string(ncols) + " and " +
+                       std::to_string(p.columns.size()) + "): write them with one plugin version");
+  std::string head = csv ? "label,bin" : "| label | bin", rule = "|---|---|";
+  for (std::size_t c = 0; c < ncols; ++c) {
+    head += (csv ? "," : " | ") +
+            std::string(c < kProfileColumns.size() ? kProfileColumns[c] : profiles[0].columns[c]);
+    rule += "---|";
+  }
+  os << head << (csv ? "\n" : " |\n" + rule + "\n");
   for (std::size_t k = 0; k < profiles.size(); ++k)
     for (std::size_t b = 0; b < profiles[k].rows.size(); ++b) {
       os << (csv ? "" : "| ") << labels[k] << (csv ? "," : " | ") << b;
@@ -116,16 +126,22 @@ void write_exit(std::ostream &os, const ExitFit &f, bool csv) {
 std::vector<std::string> plot_profiles(const std::vector<std::string> &labels,
                                        const std::vector<Profile> &profiles,
                                        const std::string &stem, const PlotOptions &opt) {
+  // with the grain count (column 9) the load is shown per obstacle grain: bins that hold
+  // unequal numbers of grains would otherwise print that pattern over the load's
+  const bool per_grain = std::all_of(profiles.begin(), profiles.end(),
+                                     [](const Profile &p) { return p.columns.size() >= 9; });
+  const std::string unit = per_grain ? "grain" : "bin";
+  const std::string fn = per_grain ? "($6/$10)" : "6", ft = per_grain ? "($7/$10)" : "7";
   std::ostringstream b;
   b << "set multiplot layout 2,1\nset grid\nset xlabel 's/P (arc length / outline length)'\n"
-    << "set ylabel 'normal force per bin (f.n, < 0 pressing)'\nplot";
+    << "set ylabel 'normal force per " << unit << " (f.n, < 0 pressing)'\nplot";
   std::ostringstream tang;
-  tang << "set ylabel 'tangential force per bin (f.t)'\nplot";
+  tang << "set ylabel 'tangential force per " << unit << " (f.t)'\nplot";
   for (std::size_t k = 0; k < profiles.size(); ++k) {
     const std::string dat = stem + "." + std::to_string(k) + ".dat";
     std::ofstream o(in_dir(opt.outdir, dat));
     if (!o) throw ToolError("Cannot write " + in_dir(opt.outdir, dat));
-    o << std::setprecision(10) << "# " << labels[k] << ": s/P s x y fn ft fx fy contacts\n";
+    o << std::setprecision(10) << "# " << labels[k] << ": s/P s x y fn ft fx fy contacts grains\n";
     const auto &rows = profiles[k].rows;
     // the bins are equal, so P = bins * (s of bin 1 - s of bin 0)
     const double P = rows.size() > 1 ? rows.size() * (rows[1][0] - rows[0][0]) : 1.0;
@@ -136,8 +152,8 @@ std::vector<std::string> plot_profiles(const std::vector<std::string> &labels,
       o << "\n";
     }
     const char *sep = k ? "," : "";
-    b << sep << " '" << dat << "' u 1:6 w lp t '" << labels[k] << "'";
-    tang << sep << " '" << dat << "' u 1:7 w lp t '" << labels[k] << "'";
+    b << sep << " '" << dat << "' u 1:" << fn << " w lp t '" << labels[k] << "'";
+    tang << sep << " '" << dat << "' u 1:" << ft << " w lp t '" << labels[k] << "'";
   }
   b << "\n" << tang.str() << "\nunset multiplot\n";
   return gnuplot_figure(stem, b.str(), "800,800", opt);

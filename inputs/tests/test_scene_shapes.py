@@ -61,9 +61,9 @@ def check_profiles(c, d, shape, style):
         c.check(not os.path.exists(prof), f"{shape}: no obstacle, no load profile")
     else:
         b = read_blocks(prof)
-        c.check(len(b) == 2 and all(len(r) == 12 and all(len(x) == 8 for x in r) for _, r in b)
+        c.check(len(b) == 2 and all(len(r) == 12 and all(len(x) == 9 for x in r) for _, r in b)
                 and any(x[3] < 0 for x in b[-1][1]),
-                f"{shape}: load profile, 2 blocks (t = 2, 4) of 12 bins x 8 columns, loaded bins")
+                f"{shape}: load profile, 2 blocks (t = 2, 4) of 12 bins x 9 columns, loaded bins")
         dt_steps = [s for s, _ in b]
     e = read_blocks(ex)
     xs = [x[0] for x in e[0][1]] if e else []

@@ -22,7 +22,7 @@ using namespace silotest;
 namespace {
 
 // Columns of compute obstacle/profile and of compute silo/exit's array.
-enum { S, X, Y, FN, FT, FX, FY, NC };
+enum { S, X, Y, FN, FT, FX, FY, NC, NG };
 enum { EX_X, EX_PHI, EX_VY, EX_N };
 
 // The global array of a compute, evaluated now.
@@ -88,6 +88,14 @@ TEST(ObstacleProfile, GrainAtRestOnABarLoadsItsBin) {
   EXPECT_NEAR(p[3][Y], 5.5, 1e-12);
   expect_only_bin(p, 3, -GRAIN_MASS, 0.0); // theta = 0: f.n = -m g
   EXPECT_NEAR(p[3][FY], -GRAIN_MASS, 1e-6 * GRAIN_MASS);
+  // 11 grains at s = 0, 0.5, ..., 5 in bins of 1.25: 3 or 2 (an edge at s = 2.5) per bin
+  double grains = 0.0;
+  for (const auto &row : p) {
+    EXPECT_TRUE(row[NG] == 2.0 || row[NG] == 3.0) << row[NG];
+    grains += row[NG];
+  }
+  EXPECT_EQ(grains, 11.0);
+  EXPECT_EQ(grains, l.fix_vector("bar", 4));
 }
 
 TEST(ObstacleProfile, GrainAtRestOnTopOfACircleLoadsTheTopBin) {

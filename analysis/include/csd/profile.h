@@ -18,6 +18,10 @@ namespace csd {
 
 // Per row of a vector-mode fix ave/time table, the mean of every value column over the output
 // steps in [step_min, step_max].
+// Names of compute obstacle/profile's columns, in order (grains: since plugin column 9).
+inline const std::vector<const char *> kProfileColumns = {"s",  "x",  "y",        "fn",    "ft",
+                                                          "fx", "fy", "contacts", "grains"};
+
 struct Profile {
   std::vector<std::string> columns; // the value columns (TimeStep and Row left out)
   std::vector<std::vector<double>> rows;
@@ -45,7 +49,8 @@ void write_profiles(std::ostream &os, const std::vector<std::string> &labels,
                     const std::vector<Profile> &profiles, bool csv);
 void write_exit(std::ostream &os, const ExitFit &fit, bool csv);
 
-// Figures: normal and tangential load per bin against s/P (one curve per file), and the exit
+// Figures: normal and tangential load per bin (per obstacle grain when the files have the grain
+// count) against s/P (one curve per file), and the exit
 // profiles with the self-similar forms.
 std::vector<std::string> plot_profiles(const std::vector<std::string> &labels,
                                        const std::vector<Profile> &profiles,
