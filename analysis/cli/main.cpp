@@ -239,10 +239,10 @@ std::string pm(double v, double e) {
   return g(v, 4) + " +- " + g(e, 2);
 }
 
-int cmd_fit(const std::vector<std::string> &files, double gacc, bool as_json, bool as_csv,
-            bool as_md, const std::string &out) {
+int cmd_fit(const std::vector<std::string> &files, double gacc, const csd::FitSelection &sel,
+            bool as_json, bool as_csv, bool as_md, const std::string &out) {
   const auto rows = read_all_runs(files);
-  const auto fits = csd::fit_by_shape(rows, gacc);
+  const auto fits = csd::fit_by_shape(rows, gacc, sel);
   Out o{out, {}};
   std::ostream &os = o.get();
   if (as_json) {
@@ -253,6 +253,12 @@ int cmd_fit(const std::vector<std::string> &files, double gacc, bool as_json, bo
     csd::write_shapes_markdown(os, fits);
   } else {
     for (const auto &f : fits) {
+      for (const auto &e : f.excluded)
+        os << f.shape << ": left out " << e.source << ": " << e.reason << "\n";
+      if (f.sources.empty()) {
+        os << f.shape << ": no C_SD, every run was left out (--min-grains)\n";
+        continue;
+      }
       os << f.shape << ": C_SD = " << pm(f.origin.slope, f.origin.slope_err) << " from "
          << f.sources.size() << " runs (chi2/ndof = " << g(f.origin.chi2, 3) << "/" << f.origin.ndof
          << ", error from the error bars alone +- " << g(f.origin.slope_err_stat, 2) << ")\n";
@@ -308,7 +314,8 @@ int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::siz
       std::vector<csd::RunRow> rows;
       for (const auto &pts : all)
         if (k < pts.size()) rows.push_back(pts[k].run);
-      const auto fits = csd::fit_by_shape(rows, gacc);
+      // every span of the same steady windows: no run is left out here
+      const auto fits = csd::fit_by_shape(rows, gacc, csd::FitSelection{0.0});
       csd_rows.push_back({{"fraction", double(k + 1) / double(all.front().size())},
                           {"csd", fits.front().origin.slope},
                           {"csd_err", fits.front().origin.slope_err}});
@@ -458,6 +465,11 @@ int main(int argc, char **argv) {
   fit->add_option("runs", fit_files, "per-run CSV or JSON files")->required();
   fit->add_option("--g", fit_g, "gravity in the input's units (1 in reduced units)")
       ->capture_default_str();
+  csd::FitSelection sel;
+  const std::string min_grains_help =
+      "leave out of the C_SD fit the runs whose steady window discharged fewer grains (runs "
+      "that clogged soon after the opening); 0 keeps every run";
+  fit->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
   fit->add_flag("--json", fit_json, "JSON: {shape: {csd, csd_err, ...}}");
   fit->add_flag("--csv", fit_csv, "CSV per-shape table");
   fit->add_flag("--markdown", fit_md, "Markdown laid out like the paper's Table I");
@@ -475,6 +487,7 @@ int main(int argc, char **argv) {
   table->add_flag("--si", table_si, "SI units for the per-run table");
   table->add_flag("--shapes", table_shapes, "the per-shape C_SD table instead");
   table->add_option("--g", table_g, "gravity in the input's units")->capture_default_str();
+  table->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
   table->add_option("-o,--output", table_out, "write to this file instead of stdout");
 
   std::vector<std::string> plot_files;
@@ -487,6 +500,7 @@ int main(int argc, char **argv) {
   plot->add_option("runs", plot_files, "per-run CSV or JSON files")->required();
   plot->add_option("--out", plot_dir, "output directory (must exist)")->capture_default_str();
   plot->add_option("--g", plot_g, "gravity in the input's units")->capture_default_str();
+  plot->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
   plot->add_flag("--no-gnuplot", plot_nognu, "write data and scripts only");
 
   InputArgs conv_args;
@@ -584,7 +598,7 @@ int main(int argc, char **argv) {
       if (!prof_plot.empty()) csd::plot_profiles(prof_labels, ps, "profile", po);
       return 0;
     }
-    if (*fit) return cmd_fit(fit_files, fit_g, fit_json, fit_csv, fit_md, fit_out);
+    if (*fit) return cmd_fit(fit_files, fit_g, sel, fit_json, fit_csv, fit_md, fit_out);
     if (*table) {
       const auto rows = read_all_runs(table_files);
       Out o{table_out, {}};
@@ -594,7 +608,7 @@ int main(int argc, char **argv) {
       if (table_format != "markdown" && table_format != "csv" && table_format != "json")
         throw csd::InputError("--format must be markdown, csv or json.");
       if (table_shapes) {
-        const auto fits = csd::fit_by_shape(rows, table_g);
+        const auto fits = csd::fit_by_shape(rows, table_g, sel);
         if (table_format == "csv")
           csd::write_shapes_csv(os, fits);
         else if (table_format == "json")
@@ -620,7 +634,8 @@ int main(int argc, char **argv) {
       po.outdir = plot_dir;
       po.run = !plot_nognu;
       std::vector<std::string> files = csd::plot_vs_L(rows, "q_dfdt_vs_L", po);
-      for (auto &f : csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g), plot_g, "dfdt_vs_Q", po))
+      for (auto &f :
+           csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g, sel), plot_g, "dfdt_vs_Q", po))
         files.push_back(f);
       for (const auto &f : files)
         std::cout << f << "\n";

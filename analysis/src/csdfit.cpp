@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <sstream>
 
 namespace csd {
 
@@ -164,7 +165,8 @@ YorkFit fit_york(const std::vector<XYPoint> &p) {
   return f;
 }
 
-std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g) {
+std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g,
+                                   const FitSelection &sel) {
   std::vector<ShapeFit> out;
   std::map<std::string, std::vector<const RunRow *>> groups;
   std::vector<std::string> order;
@@ -181,10 +183,18 @@ std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g) {
     f.shape = shape;
     std::vector<XYPoint> pts;
     for (const RunRow *r : groups[shape]) {
+      const double grains = r->Q * (r->tmax - r->tmin);
+      if (grains < sel.min_window_grains) {
+        std::ostringstream why;
+        why << "its window (t = " << r->tmin << " .. " << r->tmax << ") discharged " << grains
+            << " grains, fewer than " << sel.min_window_grains << (r->clogged ? " (clogged)" : "");
+        f.excluded.push_back({r->source, why.str()});
+        continue;
+      }
       f.sources.push_back(r->source);
       pts.push_back({g * r->Q_mass(), g * r->Q_mass_err(), std::fabs(r->dFdt), r->dFdt_err});
     }
-    f.origin = fit_through_origin(pts);
+    if (!pts.empty()) f.origin = fit_through_origin(pts);
     if (pts.size() >= 3) f.free = fit_york(pts);
     out.push_back(std::move(f));
   }

@@ -307,6 +307,14 @@ json shapes_json(const std::vector<ShapeFit> &fits) {
     json j;
     j["label"] = shape_label(f.shape);
     j["n"] = f.sources.size();
+    json excluded = json::array();
+    for (const auto &e : f.excluded)
+      excluded.push_back({{"source", e.source}, {"reason", e.reason}});
+    j["excluded"] = excluded;
+    if (f.sources.empty()) { // every run left out: no value
+      out[f.shape] = j;
+      continue;
+    }
     j["csd"] = f.origin.slope;
     j["csd_err"] = f.origin.slope_err;
     j["csd_err_stat"] = f.origin.slope_err_stat;
@@ -332,12 +340,16 @@ json shapes_json(const std::vector<ShapeFit> &fits) {
 }
 
 void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits) {
-  os << "shape,n,csd,csd_err,csd_err_stat,chi2,ndof,free_intercept,free_intercept_err,"
-        "free_slope,free_slope_err\n";
+  os << "shape,csd,csd_err,runs,excluded,csd_err_stat,chi2,ndof,free_intercept,"
+        "free_intercept_err,free_slope,free_slope_err\n";
   for (const auto &f : fits) {
-    os << f.shape << "," << f.sources.size() << "," << std::setprecision(8) << f.origin.slope << ","
-       << f.origin.slope_err << "," << f.origin.slope_err_stat << "," << f.origin.chi2 << ","
-       << f.origin.ndof;
+    if (f.sources.empty()) { // every run left out: no value
+      os << f.shape << ",,,0," << f.excluded.size() << ",,,,,,,\n";
+      continue;
+    }
+    os << f.shape << "," << std::setprecision(8) << f.origin.slope << "," << f.origin.slope_err
+       << "," << f.sources.size() << "," << f.excluded.size() << "," << f.origin.slope_err_stat
+       << "," << f.origin.chi2 << "," << f.origin.ndof;
     if (f.free)
       os << "," << f.free->intercept << "," << f.free->intercept_err << "," << f.free->slope << ","
          << f.free->slope_err;
@@ -358,7 +370,7 @@ void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) 
   for (const auto &p : kPaper) {
     const auto it = by.find(p.shape);
     os << "| " << p.label << " | " << paper(p.experiment) << " | " << paper(p.simulation) << " | ";
-    if (it != by.end())
+    if (it != by.end() && !it->second->sources.empty())
       os << fmt(it->second->origin.slope, 3) << " ± " << fmt(it->second->origin.slope_err, 2)
          << " | " << it->second->sources.size();
     else

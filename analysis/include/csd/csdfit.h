@@ -47,10 +47,26 @@ struct ShapeFit {
   std::vector<std::string> sources; // runs, in input order; residuals/pulls follow this order
   OriginFit origin;                 // slope = C_SD (dimensionless)
   std::optional<YorkFit> free;      // with 3 or more runs
+  struct Excluded {
+    std::string source, reason;
+  };
+  std::vector<Excluded> excluded; // runs of this shape left out of the fit, and why
 };
 
-// Groups runs by shape (runs without a force or with shape "none" are skipped) and fits each
-// group; x = g Q_mass, y = |dF/dt|, so with reduced units g = 1.
-std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g = 1.0);
+// Which runs enter a C_SD fit. A run whose steady window discharged only a few grains (it
+// clogged soon after the opening) has a window of a few time units, where the load is still
+// settling from the opening and a slope "with an error" is mostly start-up: measured at W = 6 d,
+// such windows gave |dF/dt| 5-10 times the steady value with small-looking errors. They are left
+// out and listed, not silently weighted.
+struct FitSelection {
+  double min_window_grains = 200; // Q (grains per time unit) * window length, at least
+};
+
+// Groups runs by shape (runs without a force or with shape "none" are skipped), leaves out the
+// runs `sel` refuses, and fits each group with runs left; x = g Q_mass, y = |dF/dt|, so with
+// reduced units g = 1. A shape whose runs were all left out has no fit (origin.ndof = 0,
+// sources empty) but keeps its excluded list.
+std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g = 1.0,
+                                   const FitSelection &sel = {});
 
 } // namespace csd

@@ -89,6 +89,45 @@ TEST(Table, ShapeMarkdownFollowsTableI) {
   EXPECT_EQ(j["itriangle"]["runs"].size(), 3u);
 }
 
+// A run that clogged 4 time units after the opening (40 grains in its window) with a steep
+// start-up slope is left out of the fit and listed; with --min-grains 0 it pulls C_SD away.
+TEST(Table, ShortClogWindowIsLeftOutAndListed) {
+  std::vector<csd::RunRow> rows;
+  for (double q : {10.0, 11.0, 12.0})
+    rows.push_back(sample("circle", 6, 3, q, 0.36 * q * csd::kGrainMass)); // 505-606 grains
+  csd::RunRow clog = sample("circle", 6, 1.6, 10.0, 10.0);
+  clog.source = "runs/clogged";
+  clog.tmin = 1, clog.tmax = 5, clog.clogged = true;
+  clog.dFdt_err = 0.5; // 5 % "errors": it would dominate the fit
+  rows.push_back(clog);
+  const auto fits = csd::fit_by_shape(rows);
+  ASSERT_EQ(fits.size(), 1u);
+  EXPECT_NEAR(fits[0].origin.slope, 0.36, 1e-9);
+  EXPECT_EQ(fits[0].sources.size(), 3u);
+  ASSERT_EQ(fits[0].excluded.size(), 1u);
+  EXPECT_EQ(fits[0].excluded[0].source, "runs/clogged");
+  EXPECT_EQ(fits[0].excluded[0].reason,
+            "its window (t = 1 .. 5) discharged 40 grains, fewer than 200 (clogged)");
+  const auto j = csd::shapes_json(fits);
+  EXPECT_EQ(j["circle"]["excluded"].size(), 1u);
+  std::ostringstream csv;
+  csd::write_shapes_csv(csv, fits);
+  EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')),
+            "shape,csd,csd_err,runs,excluded,csd_err_stat,chi2,ndof,free_intercept,"
+            "free_intercept_err,free_slope,free_slope_err");
+  EXPECT_NE(csv.str().find("\ncircle,0.36,"), std::string::npos) << csv.str();
+  EXPECT_NE(csv.str().find(",3,1,"), std::string::npos) << csv.str();
+  const auto all = csd::fit_by_shape(rows, 1.0, csd::FitSelection{0.0});
+  EXPECT_EQ(all[0].sources.size(), 4u);
+  EXPECT_GT(all[0].origin.slope, 0.5) << "the clogged run should have pulled C_SD up";
+  // every run left out: no value, and the Markdown table says so
+  const auto none = csd::fit_by_shape({clog});
+  EXPECT_TRUE(none[0].sources.empty());
+  std::ostringstream md;
+  csd::write_shapes_markdown(md, none);
+  EXPECT_NE(md.str().find("| Circle | 0.353 | 0.361 | - | 0 |"), std::string::npos) << md.str();
+}
+
 TEST(Table, BadTables) {
   TempFile short_row("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,3\n", ".csv");
   expect_error<csd::ParseError>([&] { csd::read_runs(short_row.path()); },
