@@ -131,7 +131,8 @@ std::vector<std::string> plot_profiles(const std::vector<std::string> &labels,
   const bool per_grain = std::all_of(profiles.begin(), profiles.end(),
                                      [](const Profile &p) { return p.columns.size() >= 9; });
   const std::string unit = per_grain ? "grain" : "bin";
-  const std::string fn = per_grain ? "($6/$10)" : "6", ft = per_grain ? "($7/$10)" : "7";
+  // data columns: s/P, then the compute's: s x y fn ft fx fy contacts [grains]
+  const std::string fn = per_grain ? "($5/$10)" : "5", ft = per_grain ? "($6/$10)" : "6";
   std::ostringstream b;
   b << "set multiplot layout 2,1\nset grid\nset xlabel 's/P (arc length / outline length)'\n"
     << "set ylabel 'normal force per " << unit << " (f.n, < 0 pressing)'\nplot";

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace {
@@ -57,4 +59,47 @@ TEST(Profile, ExitFitRecoversNuAndTheCentreValues) {
   std::ostringstream md;
   csd::write_exit(md, f, false);
   EXPECT_NE(md.str().find("nu = 2.3"), std::string::npos) << md.str();
+}
+
+// The load figure plots the normal and tangential columns (per bin, or per obstacle grain when
+// the file has the grain count), not their neighbours: checked by evaluating what the script
+// plots against the profile it was given.
+TEST(Profile, LoadFigurePlotsTheNormalAndTangentialColumns) {
+  csd::Profile p;
+  p.columns = {"c_p[1]", "c_p[2]", "c_p[3]", "c_p[4]", "c_p[5]",
+               "c_p[6]", "c_p[7]", "c_p[8]", "c_p[9]"};
+  // s x y fn ft fx fy contacts grains: distinct values, so a wrong column shows
+  p.rows = {{0.0, 17, 6, -4.0, 1.0, 0.5, -3.5, 2, 2}, {1.0, 18, 6, -9.0, 3.0, 1.5, -8.5, 3, 3}};
+  csd::PlotOptions opt;
+  opt.outdir = ::testing::TempDir();
+  opt.run = false;
+  for (bool grains : {true, false}) {
+    auto q = p;
+    if (!grains) {
+      q.columns.pop_back();
+      for (auto &r : q.rows)
+        r.pop_back();
+    }
+    csd::plot_profiles({"x"}, {q}, "loadfig", opt);
+    std::ifstream gp(opt.outdir + "/loadfig.gp"), dat(opt.outdir + "/loadfig.0.dat");
+    const std::string script((std::istreambuf_iterator<char>(gp)), {});
+    std::string line;
+    std::getline(dat, line); // header
+    std::vector<std::vector<double>> cols;
+    while (std::getline(dat, line)) {
+      std::istringstream in(line);
+      cols.emplace_back(std::istream_iterator<double>(in), std::istream_iterator<double>());
+    }
+    ASSERT_EQ(cols.size(), 2u);
+    // gnuplot's $k is cols[i][k - 1]
+    const std::string fn = grains ? "u 1:($5/$10)" : "u 1:5",
+                      ft = grains ? "u 1:($6/$10)" : "u 1:6";
+    EXPECT_NE(script.find(fn), std::string::npos) << script;
+    EXPECT_NE(script.find(ft), std::string::npos) << script;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double per = grains ? cols[i][9] : 1.0;
+      EXPECT_EQ(cols[i][4] / per, p.rows[i][3] / (grains ? p.rows[i][8] : 1.0)); // fn
+      EXPECT_EQ(cols[i][5] / per, p.rows[i][4] / (grains ? p.rows[i][8] : 1.0)); // ft
+    }
+  }
 }
