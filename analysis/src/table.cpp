@@ -43,17 +43,19 @@ namespace {
 // Paper Table I (Katsuragi, Anki Reddy, Endo): experiment and simulation C_SD; NAN = not given.
 struct PaperRow {
   const char *shape, *label;
-  double experiment, simulation;
+  double experiment, experiment_err, simulation, simulation_err; // C_SD and its standard error
 };
+// The paper's Table I, with the errors its text gives (Results: "By the least square fitting"
+// and "The values of C_SD from the simulation study were found to be").
 constexpr PaperRow kPaper[] = {
-    {"circle", "Circle", 0.353, 0.361},
-    {"triangle", "Triangle", 0.268, 0.285},
-    {"itriangle", "Inverted triangle", 0.355, 0.377},
-    {"ellipse1", "Ellipse (short)", NAN, 0.270},
-    {"ellipse2", "Ellipse (long)", NAN, 0.302},
-    {"bar6", "Bar (short $6d$ width)", NAN, 0.286},
-    {"bar8", "Bar (medium $8d$ width)", NAN, 0.324},
-    {"bar10", "Bar (long $10d$ width)", NAN, 0.373},
+    {"circle", "Circle", 0.353, 0.005, 0.361, 0.0097},
+    {"triangle", "Triangle", 0.268, 0.005, 0.285, 0.0093},
+    {"itriangle", "Inverted triangle", 0.355, 0.003, 0.377, 0.014},
+    {"ellipse1", "Ellipse (short)", NAN, NAN, 0.270, 0.011},
+    {"ellipse2", "Ellipse (long)", NAN, NAN, 0.302, 0.010},
+    {"bar6", "Bar (short $6d$ width)", NAN, NAN, 0.286, 0.014},
+    {"bar8", "Bar (medium $8d$ width)", NAN, NAN, 0.324, 0.012},
+    {"bar10", "Bar (long $10d$ width)", NAN, NAN, 0.373, 0.011},
 };
 
 std::string quote(const std::string &s) {
@@ -360,22 +362,35 @@ void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits) {
 }
 
 void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) {
-  // Rows in the paper's order, then any shape the paper lacks; columns as Table I plus ours.
+  // Rows in the paper's order; columns as Table I plus ours and the difference from each of the
+  // paper's values in units of the combined standard error.
   std::map<std::string, const ShapeFit *> by;
   for (const auto &f : fits)
     by[f.shape] = &f;
-  os << "| Shape | Experiment (paper) | Simulation (paper) | This work | runs |\n";
-  os << "|---|---|---|---|---|\n";
-  auto paper = [](double v) { return std::isnan(v) ? std::string("-") : fmt(v, 3); };
+  os << "| Shape | Experiment (paper) | Simulation (paper) | This work | runs | "
+        "(this - sim.)/sigma | (this - exp.)/sigma |\n";
+  os << "|---|---|---|---|---|---|---|\n";
+  auto paper = [](double v, double e) {
+    return std::isnan(v) ? std::string("-") : fmt(v, 3) + " ± " + fmt(e, 2);
+  };
   for (const auto &p : kPaper) {
     const auto it = by.find(p.shape);
-    os << "| " << p.label << " | " << paper(p.experiment) << " | " << paper(p.simulation) << " | ";
-    if (it != by.end() && !it->second->sources.empty())
-      os << fmt(it->second->origin.slope, 3) << " ± " << fmt(it->second->origin.slope_err, 2)
-         << " | " << it->second->sources.size();
-    else
-      os << "- | 0";
-    os << " |\n";
+    os << "| " << p.label << " | " << paper(p.experiment, p.experiment_err) << " | "
+       << paper(p.simulation, p.simulation_err) << " | ";
+    if (it == by.end() || it->second->sources.empty()) {
+      os << "- | 0 | - | - |\n";
+      continue;
+    }
+    const double c = it->second->origin.slope, e = it->second->origin.slope_err;
+    auto pull = [&](double v, double ve) {
+      if (std::isnan(v)) return std::string("-");
+      std::ostringstream o;
+      o << std::fixed << std::setprecision(1) << (c - v) / std::hypot(e, ve);
+      return o.str();
+    };
+    os << fmt(c, 3) << " ± " << fmt(e, 2) << " | " << it->second->sources.size() << " | "
+       << pull(p.simulation, p.simulation_err) << " | " << pull(p.experiment, p.experiment_err)
+       << " |\n";
   }
 }
 

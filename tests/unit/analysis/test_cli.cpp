@@ -125,7 +125,7 @@ TEST(Cli, TableAndPlot) {
   EXPECT_EQ(t.status, 0);
   EXPECT_NE(t.out.find("| Circle | 5 | 3.5 |"), std::string::npos) << t.out;
   const auto s = run_csd("table --shapes " + tf.path());
-  EXPECT_NE(s.out.find("| Circle | 0.353 | 0.361 |"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("| Circle | 0.353 ± 0.005 | 0.361 ± 0.0097 |"), std::string::npos) << s.out;
   const std::string dir = ::testing::TempDir();
   const auto p = run_csd("plot " + tf.path() + " --out " + dir);
   ASSERT_EQ(p.status, 0) << p.out;

@@ -114,6 +114,7 @@ TEST(CsdFit, GroupsRunsByShape) {
     r.dFdt = -dfdt;
     r.dFdt_err = 0.1 * dfdt;
     r.source = shape;
+    r.tmin = 0, r.tmax = 100; // 800-2000 grains in the window: none left out
     rows.push_back(r);
   };
   add("circle", 10, 0.36 * 10 * csd::kGrainMass);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iomanip>
+
 #include <cmath>
 #include <sstream>
 
@@ -79,10 +81,19 @@ TEST(Table, ShapeMarkdownFollowsTableI) {
   std::ostringstream os;
   csd::write_shapes_markdown(os, fits);
   const std::string md = os.str();
-  EXPECT_NE(md.find("| Shape | Experiment (paper) | Simulation (paper) | This work | runs |"),
+  EXPECT_NE(md.find("| Shape | Experiment (paper) | Simulation (paper) | This work | runs | "
+                    "(this - sim.)/sigma | (this - exp.)/sigma |"),
             std::string::npos);
-  EXPECT_NE(md.find("| Inverted triangle | 0.355 | 0.377 | 0.377 ± "), std::string::npos) << md;
-  EXPECT_NE(md.find("| Bar (long $10d$ width) | - | 0.373 | - | 0 |"), std::string::npos) << md;
+  // exactly the paper's simulation value: 0 sigma from it; (0.377 - 0.355)/hypot(e, 0.003)
+  const double e = fits[0].origin.slope_err;
+  std::ostringstream row;
+  row << std::setprecision(2) << "| Inverted triangle | 0.355 ± 0.003 | 0.377 ± 0.014 | 0.377 ± "
+      << e << " | 3 | 0.0 | " << std::fixed << std::setprecision(1) << 0.022 / std::hypot(e, 0.003)
+      << " |";
+  EXPECT_NE(md.find(row.str()), std::string::npos) << md << "\n" << row.str();
+  EXPECT_NE(md.find("| Bar (long $10d$ width) | - | 0.373 ± 0.011 | - | 0 | - | - |"),
+            std::string::npos)
+      << md;
   const auto j = csd::shapes_json(fits);
   EXPECT_NEAR(j["itriangle"]["csd"].get<double>(), 0.377, 1e-9);
   EXPECT_TRUE(j["itriangle"].contains("csd_err"));
@@ -125,7 +136,9 @@ TEST(Table, ShortClogWindowIsLeftOutAndListed) {
   EXPECT_TRUE(none[0].sources.empty());
   std::ostringstream md;
   csd::write_shapes_markdown(md, none);
-  EXPECT_NE(md.str().find("| Circle | 0.353 | 0.361 | - | 0 |"), std::string::npos) << md.str();
+  EXPECT_NE(md.str().find("| Circle | 0.353 ± 0.005 | 0.361 ± 0.0097 | - | 0 | - | - |"),
+            std::string::npos)
+      << md.str();
 }
 
 TEST(Table, BadTables) {
