@@ -3,6 +3,7 @@ find_package(GSL REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The contact formulas alone (GSL only): also linked into the LAMMPS plugin's stability guard.
 add_library(csd_contact STATIC src/stability.cpp src/errors.cpp)
@@ -23,9 +24,11 @@ add_library(csd STATIC
   src/table.cpp
   src/plot.cpp
   src/convergence.cpp
-  src/profile.cpp)
+  src/profile.cpp
+  src/beverloo.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
+                          PRIVATE Eigen3::Eigen)
 silo_warnings(csd)
 
 add_executable(csd_cli cli/main.cpp)

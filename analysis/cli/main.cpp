@@ -1,6 +1,7 @@
 // csd: from LAMMPS output (fix ave/time series, dump custom, log.lammps) to Q, dF/dt and C_SD.
 // A thin layer over the csd library: option parsing, reading, printing.
 #include "csd/avetime.h"
+#include "csd/beverloo.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
 #include "csd/dump.h"
@@ -273,6 +274,40 @@ int cmd_fit(const std::vector<std::string> &files, double gacc, const csd::FitSe
   return 0;
 }
 
+int cmd_beverloo(const std::vector<std::string> &files, bool as_json, const std::string &plot_dir,
+                 bool no_gnuplot, const std::string &out) {
+  const auto pts = csd::qno_points(read_all_runs(files));
+  const auto f = csd::fit_beverloo(pts);
+  Out o{out, {}};
+  std::ostream &os = o.get();
+  if (as_json) {
+    json j = {{"C", f.C},       {"C_err", f.C_err}, {"k", f.k},       {"k_err", f.k_err},
+              {"corr", f.corr}, {"chi2", f.chi2},   {"ndof", f.ndof}, {"points", json::array()}};
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      j["points"].push_back({{"W", pts[i].W},
+                             {"Q_no", pts[i].Q},
+                             {"Q_no_err", pts[i].Q_err},
+                             {"runs", pts[i].runs},
+                             {"residual", f.residuals[i]}});
+    os << j.dump(2) << "\n";
+  } else {
+    os << "Q_no = C (W - k d)^(3/2): C = " << pm(f.C, f.C_err)
+       << " grains/sqrt(d/g)/d^(3/2), k = " << pm(f.k, f.k_err) << " (correlation " << g(f.corr, 2)
+       << "; chi2/ndof = " << g(f.chi2, 3) << "/" << f.ndof << ")\n";
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      os << "  W = " << pts[i].W << ": Q_no = " << pm(pts[i].Q, pts[i].Q_err) << " (" << pts[i].runs
+         << " runs), residual " << g(f.residuals[i], 3) << "\n";
+  }
+  if (!plot_dir.empty()) {
+    csd::PlotOptions po;
+    po.outdir = plot_dir;
+    po.run = !no_gnuplot;
+    for (const auto &file : csd::plot_beverloo(pts, f, "beverloo", po))
+      std::cerr << file << "\n";
+  }
+  return 0;
+}
+
 int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::size_t steps,
                     std::optional<std::size_t> log_run, bool as_json, bool as_csv,
                     const std::string &plot_dir, bool no_gnuplot, double gacc,
@@ -503,6 +538,19 @@ int main(int argc, char **argv) {
   plot->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
   plot->add_flag("--no-gnuplot", plot_nognu, "write data and scripts only");
 
+  std::vector<std::string> bev_files;
+  std::string bev_plot, bev_out;
+  bool bev_json = false, bev_nognu = false;
+  auto *bev = app.add_subcommand(
+      "beverloo", "Q_no against W from the no-obstacle runs (shape none): fit of the 2d Beverloo "
+                  "law Q_no = C (W - k d)^(3/2), Q_no in grains per sqrt(d/g), W in d");
+  bev->add_option("runs", bev_files, "per-run CSV or JSON files (runs of shape none are used)")
+      ->required();
+  bev->add_flag("--json", bev_json, "JSON: C, C_err, k, k_err, corr, chi2, ndof, points");
+  bev->add_option("--plot", bev_plot, "write the figure (Q_no vs W with the fit) here");
+  bev->add_flag("--no-gnuplot", bev_nognu, "write data and scripts only");
+  bev->add_option("-o,--output", bev_out, "write to this file instead of stdout");
+
   InputArgs conv_args;
   std::vector<std::string> conv_logs;
   std::size_t conv_steps = 10;
@@ -598,6 +646,7 @@ int main(int argc, char **argv) {
       if (!prof_plot.empty()) csd::plot_profiles(prof_labels, ps, "profile", po);
       return 0;
     }
+    if (*bev) return cmd_beverloo(bev_files, bev_json, bev_plot, bev_nognu, bev_out);
     if (*fit) return cmd_fit(fit_files, fit_g, sel, fit_json, fit_csv, fit_md, fit_out);
     if (*table) {
       const auto rows = read_all_runs(table_files);

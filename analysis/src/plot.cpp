@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -193,6 +194,28 @@ std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
   b << "plot '" << dat
     << "' u 1:3 w lp t 'Q', '' u 1:4 w lp t 'dF/dt', '' u 1:5 w lp dt 2 t "
        "'dF/dt (naive OLS)'";
+  return gnuplot_figure(stem, b.str(), "800,600", opt);
+}
+
+std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
+                                       const BeverlooFit &fit, const std::string &stem,
+                                       const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  double wmax = 0;
+  {
+    auto o = open_out(join(opt.outdir, dat));
+    o << "# W Q_no Q_no_err runs\n";
+    for (const auto &p : pts) {
+      o << p.W << " " << p.Q << " " << p.Q_err << " " << p.runs << "\n";
+      wmax = std::max(wmax, p.W);
+    }
+  }
+  std::ostringstream b;
+  b << std::setprecision(6) << "set grid\nset key top left\nset xlabel 'exit width W (d)'\n"
+    << "set ylabel 'Q_{no} (grains per (d/g)^{1/2})'\nset xrange [0:" << 1.2 * wmax << "]\n"
+    << "C = " << fit.C << "; k = " << fit.k << "\n"
+    << "plot '" << dat << "' u 1:2:3 w yerrorbars pt 7 t 'no obstacle', "
+    << "x > k ? C*(x-k)**1.5 : 1/0 w l t sprintf('Beverloo: %.3g (W - %.3g d)^{3/2}', C, k)";
   return gnuplot_figure(stem, b.str(), "800,600", opt);
 }
 

@@ -3,6 +3,7 @@
 // without rerunning the analysis.
 #pragma once
 
+#include "csd/beverloo.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
 #include "csd/run.h"
@@ -33,6 +34,10 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
 std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
                                   const std::vector<ShapeFit> &fits, double g,
                                   const std::string &stem, const PlotOptions &opt);
+// Q_no against W with the fitted Beverloo curve.
+std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
+                                       const BeverlooFit &fit, const std::string &stem,
+                                       const PlotOptions &opt);
 // Relative errors of Q and dF/dt against analysed span (the .dat also holds the wall time).
 std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
                                           const std::string &stem, const PlotOptions &opt);

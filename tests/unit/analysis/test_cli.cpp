@@ -105,6 +105,32 @@ TEST(Cli, FitJsonGivesCsdPerShape) {
   EXPECT_GT(j["bar8"]["csd_err"].get<double>(), 0);
 }
 
+TEST(Cli, BeverlooJsonFromNoObstacleRuns) {
+  // Q_no = 0.9 (W - 1.5)^(3/2) at W = 4, 6, 10, a circle run that must be ignored
+  std::string csv = "source,shape,W,L,tmin,tmax,Q,Q_err,dFdt,dFdt_err\n";
+  for (double W : {4.0, 6.0, 10.0}) {
+    char line[200];
+    std::snprintf(line, sizeof(line), "n%g,none,%g,0,0,100,%.12g,0.1,0,1\n", W, W,
+                  0.9 * std::pow(W - 1.5, 1.5));
+    csv += line;
+  }
+  csv += "c6,circle,6,3,0,100,3.0,0.1,-1,0.1\n";
+  TempFile tf(csv, ".csv");
+  const auto r = run_csd("beverloo " + tf.path() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = json::parse(r.out);
+  EXPECT_NEAR(j["C"].get<double>(), 0.9, 1e-9);
+  EXPECT_NEAR(j["k"].get<double>(), 1.5, 1e-9);
+  EXPECT_EQ(j["points"].size(), 3u);
+  EXPECT_EQ(j["ndof"], 1);
+  TempFile only_circle("source,shape,W,L,tmin,tmax,Q,Q_err,dFdt,dFdt_err\nc,circle,6,3,0,9,3,"
+                       "0.1,-1,0.1\n",
+                       ".csv");
+  const auto bad = run_csd("beverloo " + only_circle.path(), true);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("No run with shape \"none\""), std::string::npos) << bad.out;
+}
+
 TEST(Cli, StabilityJson) {
   const auto r = run_csd("stability --model hooke --kn 2e5 --gamma-n 50 --json --dt 5e-5");
   ASSERT_EQ(r.status, 0) << r.out;
