@@ -161,9 +161,12 @@ std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
     o << "# Q_mass Q_mass_err |dF/dt| dFdt_err, one block per shape\n";
     std::size_t idx = 0;
     for (const auto &f : fits) {
+      if (f.sources.empty()) continue; // every run left out: nothing to draw
+      // the runs of the fit only: those it left out (clogged early) are listed, not drawn
+      const std::set<std::string> used(f.sources.begin(), f.sources.end());
       o << "# " << f.shape << "\n";
       for (const auto &r : runs)
-        if (r.meta.shape == f.shape && r.has_force)
+        if (r.meta.shape == f.shape && r.has_force && used.count(r.source))
           o << r.Q_mass() << " " << r.Q_mass_err() << " " << std::fabs(r.dFdt) << " " << r.dFdt_err
             << "\n";
       o << "\n\n";

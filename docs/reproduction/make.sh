@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# docs/reproduction.md and its figures from the committed results, without LAMMPS:
+#   bash docs/reproduction/make.sh [path/to/csd]
+# Reads docs/results/runs.csv (one row per scene of the grid, `csd table --format csv`),
+# docs/results/runs-kn2e8.csv (the stiff subset, optional) and docs/results/snapshots/*.png;
+# writes docs/results/csd.csv (shape,csd,csd_err,runs,...), docs/results/csd.md, the figures in
+# docs/reproduction/figs/ and docs/reproduction.md from the prose in report.md.in.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+res=$(cd "$here/../results" && pwd)
+csd=${1:-${SILO_CSD:-csd}}
+command -v "$csd" >/dev/null || { echo "make.sh: no csd ($csd); give its path" >&2; exit 2; }
+figs=$here/figs
+mkdir -p "$figs"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+runs=$res/runs.csv
+"$csd" fit "$runs" --csv -o "$res/csd.csv"
+"$csd" fit "$runs" --markdown -o "$res/csd.md"
+"$csd" fit "$runs" > "$tmp/fit.txt"
+"$csd" plot "$runs" --out "$figs" > /dev/null
+# (fewer than two widths of no-obstacle runs: the report says why instead)
+"$csd" beverloo "$runs" --plot "$figs" > "$tmp/beverloo.txt" 2> "$tmp/beverloo.err" ||
+  grep -v '^/' "$tmp/beverloo.err" > "$tmp/beverloo.txt"
+
+# column of a header name in a CSV file
+col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
+
+# C_SD per exit width: the same fit over the runs of one W
+cw=$(col "$runs" W)
+perw="| shape | $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu |
+  awk '{printf "%sW = %s d", (NR > 1 ? " | " : ""), $1}') |"$'\n'
+nw=$(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu | wc -l)
+perw+="|---|$(printf '%.0s---|' $(seq "$nw"))"$'\n'
+declare -A cell
+for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
+  awk -F, -v c="$cw" -v w="$W" 'NR == 1 || $c == w' "$runs" > "$tmp/w.csv"
+  if "$csd" fit "$tmp/w.csv" --csv -o "$tmp/w.fit.csv" 2> /dev/null; then
+    while IFS=, read -r shape c e n rest; do
+      [[ $shape == shape ]] && continue
+      cell[$shape,$W]=$([[ -n $c ]] && printf '%.3f ± %.3f (%s)' "$c" "$e" "$n" || echo "- (0)")
+    done < "$tmp/w.fit.csv"
+  fi
+done
+for shape in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2; do
+  row="| $shape |"
+  for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
+    row+=" ${cell[$shape,$W]:--} |"
+  done
+  perw+="$row"$'\n'
+done
+
+# loading-band width W_band = C_SD * W_flow, W_flow = the silo width (34 d; the paper's 210 mm)
+wband=$(awk -F, 'NR == 1 {next} $2 != "" {printf "| %s | %.3f ± %.3f | %.1f ± %.1f | %.0f ± %.0f |\n",
+    $1, $2, $3, 34 * $2, 34 * $3, 34 * $2 * 6.35, 34 * $3 * 6.35}
+  BEGIN {print "| shape | C_SD | W_band (d) | W_band (mm, d = 6.35 mm) |"; print "|---|---|---|---|"}' \
+  "$res/csd.csv")
+
+# free-intercept check and scatter, per shape
+check=$(awk -F, 'NR == 1 {next} $2 != "" {
+    printf "| %s | %s | %s | %.1f/%s | %s | %s |\n", $1, $4, $5, $7, $8,
+      ($9 == "" ? "-" : sprintf("%.3f ± %.3f", $11, $12)),
+      ($9 == "" ? "-" : sprintf("%.2f ± %.2f", $9, $10))}
+  BEGIN {print "| shape | runs | left out | chi2/ndof | free-intercept slope | intercept |";
+         print "|---|---|---|---|---|---|"}' "$res/csd.csv")
+
+stiff="(no stiff runs committed yet)"
+if [[ -s $res/runs-kn2e8.csv ]]; then
+  "$csd" fit "$res/runs-kn2e8.csv" --csv -o "$tmp/stiff.csv"
+  stiff=$(awk -F, 'NR == FNR {if (FNR > 1) soft[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
+      FNR > 1 && $2 != "" {printf "| %s | %.3f ± %.3f (%s runs) | %s |\n", $1, $2, $3, $4, soft[$1]}
+      BEGIN {print "| shape | kn = 2e8 | kn = 2e5 (all runs) |"; print "|---|---|---|"}' \
+    "$res/csd.csv" "$tmp/stiff.csv")
+fi
+
+shots=""
+for f in "$res"/snapshots/*.png; do
+  [[ -e $f ]] || continue
+  shots+="![$(basename "$f" .png)](results/snapshots/$(basename "$f")) "
+done
+
+figlist=""
+for f in "$figs"/q_dfdt_vs_L_*.png; do
+  [[ -e $f ]] || continue
+  s=$(basename "$f" .png); s=${s#q_dfdt_vs_L_}
+  figlist+="![$s](reproduction/figs/$(basename "$f"))"$'\n'
+done
+
+excluded=$(grep "left out" "$tmp/fit.txt" | sed 's|^|    |' || true)
+[[ -n $excluded ]] || excluded="    (none)"
+
+while IFS= read -r line; do
+  case $line in
+    @CSD_TABLE@) cat "$res/csd.md" ;;
+    @CHECK@) printf '%s\n' "$check" ;;
+    @PERW@) printf '%s' "$perw" ;;
+    @WBAND@) printf '%s\n' "$wband" ;;
+    @BEVERLOO@) sed 's|^|    |' "$tmp/beverloo.txt" ;;
+    @STIFF@) printf '%s\n' "$stiff" ;;
+    @SNAPSHOTS@) printf '%s\n' "$shots" ;;
+    @FIGS_VS_L@) printf '%s' "$figlist" ;;
+    @EXCLUDED@) printf '%s\n' "$excluded" ;;
+    @NRUNS@) echo "$(($(wc -l < "$runs") - 1)) runs in docs/results/runs.csv." ;;
+    *) printf '%s\n' "$line" ;;
+  esac
+done < "$here/report.md.in" > "$here/../reproduction.md"
+echo "make.sh: wrote docs/reproduction.md, docs/results/csd.{csv,md}, docs/reproduction/figs/" >&2
