@@ -22,6 +22,7 @@
 #include <iomanip>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -42,8 +43,9 @@ struct InputArgs {
   double exit_y = 0;
   std::vector<int> obstacle_types, grain_types;
   std::vector<long> obstacle_ids;
-  // scene
+  // scene: the options as given; by default read from the series' title (in.silo writes it)
   csd::RunMeta meta;
+  CLI::Option *shape_opt = nullptr, *W_opt = nullptr, *L_opt = nullptr, *seed_opt = nullptr;
   bool quiet = false;
 };
 
@@ -85,13 +87,13 @@ void add_input_options(CLI::App *app, InputArgs &a) {
   app->add_option("--obstacle-ids", a.obstacle_ids, "dump: atom ids of the obstacle");
   app->add_option("--grain-type", a.grain_types,
                   "dump: flowing grain type(s); default: every non-obstacle type");
-  app->add_option("--shape", a.meta.shape,
-                  "obstacle: circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, ellipse2, "
-                  "none")
-      ->capture_default_str();
-  app->add_option("--W", a.meta.W, "exit width (d)");
-  app->add_option("--L", a.meta.L, "exit plane to obstacle bottom (d)");
-  app->add_option("--seed", a.meta.seed, "seed of the run (for the tables)");
+  a.shape_opt = app->add_option("--shape", a.meta.shape,
+                                "obstacle: circle, triangle, itriangle, bar6, bar8, bar10, "
+                                "ellipse1, ellipse2, none (default: the series' title, as "
+                                "in.silo writes it, else none)");
+  a.W_opt = app->add_option("--W", a.meta.W, "exit width (d; default: the title's, else 0)");
+  a.L_opt = app->add_option("--L", a.meta.L, "exit plane to obstacle bottom (d; default: title)");
+  a.seed_opt = app->add_option("--seed", a.meta.seed, "seed of the run (default: title)");
   app->add_flag("-q,--quiet", a.quiet, "no progress lines on stderr");
 }
 
@@ -107,8 +109,9 @@ csd::Progress progress_for(const std::string &path, bool quiet) {
   };
 }
 
-// The table a run is made of: one ave/time file, or all dump files together.
-csd::Table read_table(const InputArgs &a, const std::string &file) {
+// The table a run is made of: one ave/time file, or all dump files together; `title` gets
+// the ave/time file's title line.
+csd::Table read_table(const InputArgs &a, const std::string &file, std::string &title) {
   if (a.dump) {
     csd::DumpSeriesOptions d;
     d.exit_y = a.exit_y;
@@ -119,11 +122,32 @@ csd::Table read_table(const InputArgs &a, const std::string &file) {
     return csd::dump_series(a.files, d, progress_for(file, a.quiet));
   }
   const auto f = csd::read_avetime(file, progress_for(file, a.quiet));
+  title = f.blocks.empty() ? std::string() : f.blocks.front().title;
   const csd::Table t = csd::merge_blocks(f);
   return a.row > 0 ? csd::select_row(t, a.row, file) : t;
 }
 
-csd::Series load_series(InputArgs &a, const std::string &file) {
+// The scene of one file: the title's, with each option the user gave in its place (a warning
+// when they differ: the option wins, as asked, but a mislabelled run is easy to make).
+csd::RunMeta scene_of(const InputArgs &a, const std::string &file, const std::string &title) {
+  const csd::RunMeta header = csd::meta_from_title(title, csd::RunMeta{});
+  csd::RunMeta m = csd::meta_from_title(title, a.meta);
+  auto take = [&](CLI::Option *opt, const char *name, auto &field, auto given, auto in_title) {
+    if (!opt->count()) return;
+    field = given;
+    if (title.find("SiloCSD scene") != std::string::npos && given != in_title)
+      std::cerr << "csd: warning: " << file << ": --" << name << " " << given
+                << " differs from the file's title (" << name << "=" << in_title << "); using --"
+                << name << "\n";
+  };
+  take(a.shape_opt, "shape", m.shape, a.meta.shape, header.shape);
+  take(a.W_opt, "W", m.W, a.meta.W, header.W);
+  take(a.L_opt, "L", m.L, a.meta.L, header.L);
+  take(a.seed_opt, "seed", m.seed, a.meta.seed, header.seed);
+  return m;
+}
+
+csd::Series load_series(InputArgs &a, const std::string &file, csd::RunMeta *meta = nullptr) {
   csd::SeriesOptions so = a.series;
   so.dt = a.dt;
   so.t0 = a.t0;
@@ -133,7 +157,10 @@ csd::Series load_series(InputArgs &a, const std::string &file) {
     so.mass.clear();
     if (so.force == "f_obs[2]") so.force = "fy";
   }
-  return csd::make_series(read_table(a, file), so, file);
+  std::string title;
+  const csd::Table t = read_table(a, file, title);
+  if (meta) *meta = scene_of(a, file, title);
+  return csd::make_series(t, so, file);
 }
 
 void finish_window_options(InputArgs &a) {
@@ -191,8 +218,9 @@ int cmd_run(InputArgs &a, bool as_json, bool as_csv, bool as_md, bool si,
   const std::vector<std::string> inputs =
       a.dump ? std::vector<std::string>{a.files.front()} : a.files;
   for (const auto &file : inputs) {
-    const csd::Series s = load_series(a, file);
-    const csd::RunResult r = csd::analyse_run(s, a.window, a.meta);
+    csd::RunMeta meta;
+    const csd::Series s = load_series(a, file, &meta);
+    const csd::RunResult r = csd::analyse_run(s, a.window, meta);
     rows.push_back(csd::to_row(r));
     if (!plot_dir.empty()) {
       csd::PlotOptions po;
@@ -317,16 +345,19 @@ int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::siz
     throw csd::InputError("Give one --log for all files or one per file (" +
                           std::to_string(a.files.size()) + ").");
   std::vector<std::vector<csd::SpanPoint>> all;
+  std::set<std::string> shapes; // of the files, from their titles or --shape
   for (std::size_t i = 0; i < a.files.size(); ++i) {
     const auto &file = a.files[i];
-    const csd::Series s = load_series(a, file);
+    csd::RunMeta meta;
+    const csd::Series s = load_series(a, file, &meta);
     const csd::Window w = csd::find_window(s, a.window);
     std::optional<double> wpt;
     if (!logs.empty()) {
       const auto log = csd::read_log(logs.size() == 1 ? logs[0] : logs[i]);
       std::optional<double> dt = a.dt;
       if (!dt && !a.dump) { // time per step from the ave/time file's TimeStep and time columns
-        const csd::Table t = read_table(a, file);
+        std::string title;
+        const csd::Table t = read_table(a, file, title);
         const std::size_t cs = t.find_name("TimeStep");
         std::size_t ct = t.columns.size();
         for (const char *n : {"v_time", "v_t", "time", "Time"})
@@ -340,11 +371,12 @@ int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::siz
         throw csd::InputError("Cannot tell the time step for the wall-time rate; give --dt.");
       wpt = csd::wall_per_time(log, *dt, log_run);
     }
-    all.push_back(csd::convergence(s, w, a.meta, steps, wpt));
+    all.push_back(csd::convergence(s, w, meta, steps, wpt));
+    shapes.insert(meta.shape);
   }
   // Over several runs of one shape: C_SD at each span fraction.
   std::vector<json> csd_rows;
-  if (a.files.size() > 1 && a.meta.shape != "none") {
+  if (a.files.size() > 1 && shapes.size() == 1 && *shapes.begin() != "none") {
     for (std::size_t k = 0; k < all.front().size(); ++k) {
       std::vector<csd::RunRow> rows;
       for (const auto &pts : all)

@@ -3,6 +3,8 @@
 #include "csd/errors.h"
 
 #include <array>
+#include <sstream>
+#include <stdexcept>
 
 namespace csd {
 
@@ -14,6 +16,29 @@ void check_shape(const std::string &shape) {
   throw InputError("Unknown shape '" + shape +
                    "'; use one of circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, "
                    "ellipse2, none.");
+}
+
+RunMeta meta_from_title(const std::string &title, RunMeta m) {
+  const auto at = title.find("SiloCSD scene");
+  if (at == std::string::npos) return m;
+  std::istringstream in(title.substr(at));
+  std::string tok;
+  while (in >> tok) {
+    const auto eq = tok.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = tok.substr(0, eq), value = tok.substr(eq + 1);
+    try {
+      if (key == "shape") m.shape = value;
+      if (key == "W") m.W = std::stod(value);
+      if (key == "L") m.L = std::stod(value);
+      if (key == "seed") m.seed = std::stol(value);
+    } catch (const std::logic_error &) {
+      throw InputError("The scene field " + tok + " in the title '" + title +
+                       "' is not a number; give --" + key + " instead.");
+    }
+  }
+  check_shape(m.shape);
+  return m;
 }
 
 RunRow to_row(const RunResult &r) {

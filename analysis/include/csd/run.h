@@ -56,6 +56,12 @@ RunRow to_row(const RunResult &r);
 // Names accepted for RunMeta::shape; throws InputError for anything else.
 void check_shape(const std::string &shape);
 
+// The scene a series file names in its title: inputs/in.silo writes "SiloCSD scene shape=...
+// W=... L=... seed=..." into the first header line of its fix ave/time file. Fields the title
+// lacks keep `fallback`'s; a title without "SiloCSD scene" returns `fallback` unchanged. Throws
+// InputError for a field that does not parse (naming the title).
+RunMeta meta_from_title(const std::string &title, RunMeta fallback);
+
 RunResult analyse_run(const Series &s, const WindowOptions &wopt, const RunMeta &meta);
 
 // Fits over [window.begin, window.end) only (used by convergence to grow the span).

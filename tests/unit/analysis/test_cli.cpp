@@ -131,6 +131,32 @@ TEST(Cli, BeverlooJsonFromNoObstacleRuns) {
   EXPECT_NE(bad.out.find("No run with shape \"none\""), std::string::npos) << bad.out;
 }
 
+// in.silo names the scene in the series' title: csd takes shape, W, L and seed from it, and an
+// option that disagrees wins with a warning.
+TEST(Cli, SceneComesFromTheSeriesTitle) {
+  std::string series = "# Time-averaged data for fix series; SiloCSD scene shape=bar8 W=4 L=3.2 "
+                       "seed=7 ngrains=1900 kn=2e5 dt=0.0002 tout=0.1 t0=0\n"
+                       "# TimeStep v_time f_out[1] f_out[2] f_obs[1] f_obs[2] f_obs[3] f_obs[4]\n";
+  for (int i = 0; i <= 400; ++i) {
+    char line[200];
+    std::snprintf(line, sizeof(line), "%d %g %d %g 0 %g 0 3\n", 500 * i, 0.1 * i, 2 * i / 3,
+                  0.5 * (2 * i / 3), -100.0 + 0.05 * i + ((i * 7919) % 13 - 6) * 0.3);
+    series += line;
+  }
+  TempFile tf(series, ".txt");
+  const auto r = run_csd("run " + tf.path() + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = json::parse(r.out);
+  EXPECT_EQ(j["shape"], "bar8");
+  EXPECT_EQ(j["W"].get<double>(), 4.0);
+  EXPECT_EQ(j["L"].get<double>(), 3.2);
+  EXPECT_EQ(j["seed"].get<long>(), 7);
+  const auto w = run_csd("run " + tf.path() + " --L 5 --json", true);
+  ASSERT_EQ(w.status, 0) << w.out;
+  EXPECT_NE(w.out.find("--L 5 differs from the file's title (L=3.2); using --L"), std::string::npos)
+      << w.out;
+}
+
 TEST(Cli, StabilityJson) {
   const auto r = run_csd("stability --model hooke --kn 2e5 --gamma-n 50 --json --dt 5e-5");
   ASSERT_EQ(r.status, 0) << r.out;
