@@ -68,15 +68,17 @@ std::size_t clog_end(const Series &s, std::size_t b, std::size_t e, double clog_
   return e;
 }
 
-// Broken-line fit F = a + b t + c max(0, t - t_j) over [b, e), best break j in [jlo, jhi)
-// (offsets from b); se_c is the standard error of c, inflated by the residuals' tau_int.
+// Broken-line fit y = a + b t + c max(0, t - t_j) over [b, e), best break j in [jlo, jhi)
+// (offsets from b); se_c is the standard error of c, inflated by the residuals' tau_int. y is
+// the load F or the discharged count.
 struct Hinge {
   bool found = false;
   std::size_t j = 0;
   double a = 0, b = 0, c = 0, se_c = INFINITY;
 };
 
-Hinge hinge_fit(const Series &s, std::size_t b, std::size_t e, std::size_t jlo, std::size_t jhi) {
+Hinge hinge_fit(const Series &s, const std::vector<double> &ys, std::size_t b, std::size_t e,
+                std::size_t jlo, std::size_t jhi) {
   Hinge best;
   const std::size_t n = e - b;
   const double t0 = s.t[b];
@@ -84,7 +86,7 @@ Hinge hinge_fit(const Series &s, std::size_t b, std::size_t e, std::size_t jlo, 
   std::vector<double> S0(n + 1, 0), S1(n + 1, 0), S2(n + 1, 0), Sy(n + 1, 0), Sty(n + 1, 0);
   double syy = 0;
   for (std::size_t k = n; k-- > 0;) {
-    const double t = s.t[b + k] - t0, y = s.F[b + k];
+    const double t = s.t[b + k] - t0, y = ys[b + k];
     S0[k] = S0[k + 1] + 1;
     S1[k] = S1[k + 1] + t;
     S2[k] = S2[k + 1] + t * t;
@@ -132,7 +134,7 @@ Hinge hinge_fit(const Series &s, std::size_t b, std::size_t e, std::size_t jlo, 
   const double tj = s.t[b + best.j] - t0;
   for (std::size_t k = 0; k < n; ++k) {
     const double t = s.t[b + k] - t0;
-    res[k] = s.F[b + k] - (best.a + best.b * t + best.c * std::max(0.0, t - tj));
+    res[k] = ys[b + k] - (best.a + best.b * t + best.c * std::max(0.0, t - tj));
   }
   const double tau = integrated_autocorr_time(autocorrelation(res)).tau;
   const double sigma2 = std::max(best_sse, 0.0) / static_cast<double>(n - 3);
@@ -149,7 +151,7 @@ std::size_t min_segment(std::size_t n, const WindowOptions &opt) {
 std::size_t force_start(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
   const std::size_t n = e - b, seg = min_segment(n, opt);
   if (n < 4 * seg) return b;
-  const Hinge h = hinge_fit(s, b, e, seg, n / 2);
+  const Hinge h = hinge_fit(s, s.F, b, e, seg, n / 2);
   const double after = h.b + h.c;
   const bool accept =
       h.found && after < 0 && h.b > 0.5 * after && std::fabs(h.c) > opt.break_sigma * h.se_c;
@@ -160,9 +162,22 @@ std::size_t force_start(const Series &s, std::size_t b, std::size_t e, const Win
 std::size_t force_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
   const std::size_t n = e - b, seg = min_segment(n, opt);
   if (n < 4 * seg) return e;
-  const Hinge h = hinge_fit(s, b, e, n / 2, n - seg + 1);
+  const Hinge h = hinge_fit(s, s.F, b, e, n / 2, n - seg + 1);
   const bool accept = h.found && h.b < 0 &&
                       std::fabs(h.b + h.c) < opt.break_ratio * std::fabs(h.b) &&
+                      std::fabs(h.c) > opt.break_sigma * h.se_c;
+  return accept ? b + h.j : e;
+}
+
+// End of the steady outflow in the second half of [b, e), or e: as the silo empties the flow
+// slows long before it stops (the last grains trickle off the side heaps), and a Q taken over
+// that tail is not the steady flow rate (measured without obstacle at W = 6 d: 12.5 over
+// t = 0-50, 11.8 over 50-100, 1.1 over 150-184; 10.2 over the whole discharge).
+std::size_t flow_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
+  const std::size_t n = e - b, seg = min_segment(n, opt);
+  if (n < 4 * seg) return e;
+  const Hinge h = hinge_fit(s, s.grains, b, e, n / 2, n - seg + 1);
+  const bool accept = h.found && h.b > 0 && h.b + h.c < opt.break_ratio * h.b &&
                       std::fabs(h.c) > opt.break_sigma * h.se_c;
   return accept ? b + h.j : e;
 }
@@ -210,11 +225,15 @@ Window find_window(const Series &s, const WindowOptions &opt) {
       }
     }
   }
-  if (!opt.tmax && opt.detect_break && s.has_force) {
-    const std::size_t e = force_end(s, w.begin, w.end, opt);
-    if (e < w.end) {
-      w.end = e;
+  if (!opt.tmax && opt.detect_break) {
+    const std::size_t ef = s.has_force ? force_end(s, w.begin, w.end, opt) : w.end;
+    const std::size_t eq = flow_end(s, w.begin, w.end, opt);
+    if (ef < w.end && ef <= eq) {
+      w.end = ef;
       w.end_reason = "F(t) stops being linear (pile surface reaches the obstacle)";
+    } else if (eq < w.end) {
+      w.end = eq;
+      w.end_reason = "the outflow slows down (the silo is emptying)";
     }
   }
   if (w.end <= w.begin + 2)

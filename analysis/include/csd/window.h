@@ -6,7 +6,9 @@
 //    without any, and (b) the point where F(t) stops being linear because the pile's surface has
 //    reached the obstacle: a broken-line fit F = a + b t + c max(0, t - t_b), accepted when the
 //    slope after t_b has fallen below break_ratio of the slope before (in magnitude) and c is
-//    break_sigma standard errors from zero (autocorrelation-inflated).
+//    break_sigma standard errors from zero (autocorrelation-inflated); and (c) the point where
+//    the outflow slows to below break_ratio of its rate as the silo empties (the same fit on the
+//    count), whichever of (b) and (c) comes first.
 #pragma once
 
 #include "csd/series.h"

@@ -99,3 +99,31 @@ TEST(Window, ClogBeforeAnyWindowHasNoOutflow) {
     EXPECT_NE(std::string(e.what()).find("no grain flows out"), std::string::npos) << e.what();
   }
 }
+
+// Without an obstacle the window ends where the emptying silo's flow slows down: 12 grains per
+// time unit until t = 100, then 1 until the last grain at t = 140.
+TEST(Window, EndsWhereTheOutflowSlowsDown) {
+  csd::Series s;
+  s.source = "synthetic";
+  s.has_force = false;
+  std::mt19937_64 rng(3);
+  std::poisson_distribution<int> fast(12 * 0.1), slow(1 * 0.1);
+  double n = 0;
+  for (int i = 0; i <= 1400; ++i) {
+    const double t = 0.1 * i;
+    if (i > 0) n += t <= 100 ? fast(rng) : slow(rng);
+    s.t.push_back(t);
+    s.grains.push_back(n);
+    s.M.push_back(n * csd::kGrainMass);
+    s.F.push_back(0);
+    s.lines.push_back(s.t.size());
+  }
+  const auto w = csd::find_window(s, {});
+  EXPECT_NEAR(w.tmax, 100, 2.0);
+  EXPECT_NE(w.end_reason.find("outflow slows down"), std::string::npos) << w.end_reason;
+  const auto r = csd::analyse_span(s, w, {});
+  EXPECT_NEAR(r.flow.slope, 12, 3 * r.flow.slope_err);
+  csd::WindowOptions off;
+  off.detect_break = false;
+  EXPECT_GT(csd::find_window(s, off).tmax, 130) << "--no-break keeps the tail";
+}
