@@ -51,6 +51,30 @@ for shape in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2; do
   perw+="$row"$'\n'
 done
 
+# |dF/dt| / (g Q_mass) run by run, by L, one table per W: how constant C_SD is
+ratio=""
+cl=$(col "$runs" L); cq=$(col "$runs" Q); cqm=$(col "$runs" Q_mass); cqme=$(col "$runs" Q_mass_err)
+cf=$(col "$runs" dFdt); cfe=$(col "$runs" dFdt_err); ct0=$(col "$runs" tmin); ct1=$(col "$runs" tmax)
+for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
+  ratio+="W = $W d (runs left out of the fits marked *):"$'\n\n'
+  ratio+=$(awk -F, -v w="$W" -v cw="$cw" -v cl="$cl" -v cq="$cq" -v cqm="$cqm" -v cqme="$cqme" \
+      -v cf="$cf" -v cfe="$cfe" -v c0="$ct0" -v c1="$ct1" '
+    NR == 1 || $cw != w || $2 == "none" {next}
+    {r = -$cf / $cqm; e = (r > 0 ? r : -r) * sqrt(($cfe / $cf) ^ 2 + ($cqme / $cqm) ^ 2)
+     v[$2, $cl] = sprintf("%.2f ± %.2f%s", r, e, $cq * ($c1 - $c0) < 200 ? "*" : "")
+     L[$cl] = 1; S[$2] = 1}
+    END {n = 0; for (l in L) ls[++n] = l + 0
+         for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (ls[j] < ls[i]) {t = ls[i]; ls[i] = ls[j]; ls[j] = t}
+         printf "| shape |"; for (i = 1; i <= n; i++) printf " L = %g |", ls[i]; print ""
+         printf "|---|"; for (i = 1; i <= n; i++) printf "---|"; print ""
+         split("circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2", order, " ")
+         for (k = 1; k <= 8; k++) {s = order[k]; if (!(s in S)) continue
+           printf "| %s |", s
+           for (i = 1; i <= n; i++) {x = v[s, ls[i]]; if (x == "") for (l in L) if (l + 0 == ls[i] && v[s, l] != "") x = v[s, l]
+             printf " %s |", (x == "" ? "-" : x)}
+           print ""}}' "$runs")$'\n\n'
+done
+
 # loading-band width W_band = C_SD * W_flow, W_flow = the silo width (34 d; the paper's 210 mm)
 wband=$(awk -F, 'NR == 1 {next} $2 != "" {printf "| %s | %.3f ± %.3f | %.1f ± %.1f | %.0f ± %.0f |\n",
     $1, $2, $3, 34 * $2, 34 * $3, 34 * $2 * 6.35, 34 * $3 * 6.35}
@@ -95,6 +119,7 @@ while IFS= read -r line; do
     @CSD_TABLE@) cat "$res/csd.md" ;;
     @CHECK@) printf '%s\n' "$check" ;;
     @PERW@) printf '%s' "$perw" ;;
+    @RATIO@) printf '%s' "$ratio" ;;
     @WBAND@) printf '%s\n' "$wband" ;;
     @BEVERLOO@) sed 's|^|    |' "$tmp/beverloo.txt" ;;
     @STIFF@) printf '%s\n' "$stiff" ;;

@@ -1,0 +1,19 @@
+# Written by csd; rerun with: gnuplot dfdt_vs_Q.gp (in /work/main/docs/reproduction/figs)
+set terminal pngcairo size 800,600 enhanced font ',10'
+set output 'dfdt_vs_Q.png'
+set grid
+set key left top
+set xlabel 'Q (mass per time)'
+set ylabel '|dF/dt|'
+set xrange [0:*]
+set yrange [0:*]
+plot 'dfdt_vs_Q.dat' index 0 u 1:3:2:4 w xyerrorbars pt 7 lc 1 t 'bar10', 0.4468306538*x lc 1 t sprintf('C_{SD} = %.3f', 0.4468306538), 'dfdt_vs_Q.dat' index 1 u 1:3:2:4 w xyerrorbars pt 7 lc 2 t 'bar6', 0.2788818279*x lc 2 t sprintf('C_{SD} = %.3f', 0.2788818279), 'dfdt_vs_Q.dat' index 2 u 1:3:2:4 w xyerrorbars pt 7 lc 3 t 'bar8', 0.3273325652*x lc 3 t sprintf('C_{SD} = %.3f', 0.3273325652), 'dfdt_vs_Q.dat' index 3 u 1:3:2:4 w xyerrorbars pt 7 lc 4 t 'circle', 0.3724426904*x lc 4 t sprintf('C_{SD} = %.3f', 0.3724426904), 'dfdt_vs_Q.dat' index 4 u 1:3:2:4 w xyerrorbars pt 7 lc 5 t 'ellipse1', 0.2366707677*x lc 5 t sprintf('C_{SD} = %.3f', 0.2366707677), 'dfdt_vs_Q.dat' index 5 u 1:3:2:4 w xyerrorbars pt 7 lc 6 t 'ellipse2', 0.2686622107*x lc 6 t sprintf('C_{SD} = %.3f', 0.2686622107), 'dfdt_vs_Q.dat' index 6 u 1:3:2:4 w xyerrorbars pt 7 lc 7 t 'itriangle', 0.3540776746*x lc 7 t sprintf('C_{SD} = %.3f', 0.3540776746), 'dfdt_vs_Q.dat' index 7 u 1:3:2:4 w xyerrorbars pt 7 lc 8 t 'triangle', 0.3144662506*x lc 8 t sprintf('C_{SD} = %.3f', 0.3144662506)
+set terminal svg size 800,600 enhanced
+set output 'dfdt_vs_Q.svg'
+set grid
+set key left top
+set xlabel 'Q (mass per time)'
+set ylabel '|dF/dt|'
+set xrange [0:*]
+set yrange [0:*]
+plot 'dfdt_vs_Q.dat' index 0 u 1:3:2:4 w xyerrorbars pt 7 lc 1 t 'bar10', 0.4468306538*x lc 1 t sprintf('C_{SD} = %.3f', 0.4468306538), 'dfdt_vs_Q.dat' index 1 u 1:3:2:4 w xyerrorbars pt 7 lc 2 t 'bar6', 0.2788818279*x lc 2 t sprintf('C_{SD} = %.3f', 0.2788818279), 'dfdt_vs_Q.dat' index 2 u 1:3:2:4 w xyerrorbars pt 7 lc 3 t 'bar8', 0.3273325652*x lc 3 t sprintf('C_{SD} = %.3f', 0.3273325652), 'dfdt_vs_Q.dat' index 3 u 1:3:2:4 w xyerrorbars pt 7 lc 4 t 'circle', 0.3724426904*x lc 4 t sprintf('C_{SD} = %.3f', 0.3724426904), 'dfdt_vs_Q.dat' index 4 u 1:3:2:4 w xyerrorbars pt 7 lc 5 t 'ellipse1', 0.2366707677*x lc 5 t sprintf('C_{SD} = %.3f', 0.2366707677), 'dfdt_vs_Q.dat' index 5 u 1:3:2:4 w xyerrorbars pt 7 lc 6 t 'ellipse2', 0.2686622107*x lc 6 t sprintf('C_{SD} = %.3f', 0.2686622107), 'dfdt_vs_Q.dat' index 6 u 1:3:2:4 w xyerrorbars pt 7 lc 7 t 'itriangle', 0.3540776746*x lc 7 t sprintf('C_{SD} = %.3f', 0.3540776746), 'dfdt_vs_Q.dat' index 7 u 1:3:2:4 w xyerrorbars pt 7 lc 8 t 'triangle', 0.3144662506*x lc 8 t sprintf('C_{SD} = %.3f', 0.3144662506)
