@@ -9,13 +9,15 @@
 namespace csd {
 
 void check_shape(const std::string &shape) {
-  static const std::array<const char *, 9> names = {
-      "circle", "triangle", "itriangle", "bar6", "bar8", "bar10", "ellipse1", "ellipse2", "none"};
+  // the paper's shapes, none, and those the scenes add beyond the paper
+  static const std::array<const char *, 13> names = {
+      "circle",   "triangle", "itriangle", "bar6",  "bar8",   "bar10",  "ellipse1",
+      "ellipse2", "none",     "bar4",      "bar12", "square", "diamond"};
   for (const char *n : names)
     if (shape == n) return;
   throw InputError("Unknown shape '" + shape +
                    "'; use one of circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, "
-                   "ellipse2, none.");
+                   "ellipse2, none (the paper's) or bar4, bar12, square, diamond.");
 }
 
 RunMeta meta_from_title(const std::string &title, RunMeta m) {

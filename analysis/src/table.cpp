@@ -2,6 +2,7 @@
 
 #include "csd/errors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -156,7 +157,12 @@ RunRow row_from_json(const json &j, const std::string &path) {
 std::string shape_label(const std::string &shape) {
   for (const auto &p : kPaper)
     if (shape == p.shape) return p.label;
-  return shape == "none" ? "No obstacle" : shape;
+  if (shape == "none") return "No obstacle";
+  if (shape == "bar4") return "Bar ($4d$ width)";
+  if (shape == "bar12") return "Bar ($12d$ width)";
+  if (shape == "square") return "Square ($8d$)";
+  if (shape == "diamond") return "Diamond ($8d$)";
+  return shape;
 }
 
 json run_json(const RunRow &r, const Units &u) {
@@ -391,6 +397,15 @@ void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) 
     os << fmt(c, 3) << " ± " << fmt(e, 2) << " | " << it->second->sources.size() << " | "
        << pull(p.simulation, p.simulation_err) << " | " << pull(p.experiment, p.experiment_err)
        << " |\n";
+  }
+  // shapes the paper did not simulate, in the order fitted
+  for (const auto &f : fits) {
+    if (std::any_of(std::begin(kPaper), std::end(kPaper),
+                    [&](const PaperRow &p) { return f.shape == p.shape; }) ||
+        f.sources.empty())
+      continue;
+    os << "| " << shape_label(f.shape) << " (not in the paper) | - | - | " << fmt(f.origin.slope, 3)
+       << " ± " << fmt(f.origin.slope_err, 2) << " | " << f.sources.size() << " | - | - |\n";
   }
 }
 

@@ -43,7 +43,7 @@ for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu);
     done < "$tmp/w.fit.csv"
   fi
 done
-for shape in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2; do
+for shape in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond; do
   row="| $shape |"
   for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
     row+=" ${cell[$shape,$W]:--} |"
@@ -67,8 +67,8 @@ for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu);
          for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (ls[j] < ls[i]) {t = ls[i]; ls[i] = ls[j]; ls[j] = t}
          printf "| shape |"; for (i = 1; i <= n; i++) printf " L = %g |", ls[i]; print ""
          printf "|---|"; for (i = 1; i <= n; i++) printf "---|"; print ""
-         split("circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2", order, " ")
-         for (k = 1; k <= 8; k++) {s = order[k]; if (!(s in S)) continue
+         split("circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond", order, " ")
+         for (k = 1; k <= 12; k++) {s = order[k]; if (!(s in S)) continue
            printf "| %s |", s
            for (i = 1; i <= n; i++) {x = v[s, ls[i]]; if (x == "") for (l in L) if (l + 0 == ls[i] && v[s, l] != "") x = v[s, l]
              printf " %s |", (x == "" ? "-" : x)}

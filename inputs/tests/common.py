@@ -22,6 +22,11 @@ SHAPES = {  # name: (LAMMPS style, envelope width, envelope height), as in in.si
     "ellipse1": ("ellipse", 4.62, 4.62 * 1.584),
     "ellipse2": ("ellipse", 4.62, 4.62 * 3.146),
     "none": ("none", 0.0, 0.0),
+    # beyond the paper
+    "bar4": ("bar", 4.0, 1.0),
+    "bar12": ("bar", 12.0, 1.0),
+    "square": ("polygon", 8.0, 8.0),
+    "diamond": ("polygon", 8.0, 8.0),
 }
 
 

@@ -84,7 +84,7 @@ TEST(Cli, MalformedInputFailsWithMessage) {
   const auto c = run_csd("run " + data("series.txt") + " --force f_nope", true);
   EXPECT_NE(c.status, 0);
   EXPECT_NE(c.out.find("no column named 'f_nope'"), std::string::npos) << c.out;
-  const auto s = run_csd("run " + data("series.txt") + " --shape square", true);
+  const auto s = run_csd("run " + data("series.txt") + " --shape hexagon", true);
   EXPECT_EQ(s.status, 2);
   EXPECT_NE(s.out.find("Unknown shape"), std::string::npos) << s.out;
 }

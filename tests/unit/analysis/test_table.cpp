@@ -141,16 +141,31 @@ TEST(Table, ShortClogWindowIsLeftOutAndListed) {
       << md.str();
 }
 
+TEST(Table, ShapesBeyondThePaperFollowTableI) {
+  std::vector<csd::RunRow> rows;
+  for (double q : {10.0, 20.0, 30.0})
+    rows.push_back(sample("diamond", 6, 3, q, 0.31 * q * csd::kGrainMass));
+  rows.push_back(sample("circle", 6, 3, 10.0, 0.36 * 10.0 * csd::kGrainMass));
+  std::ostringstream os;
+  csd::write_shapes_markdown(os, csd::fit_by_shape(rows));
+  const std::string md = os.str();
+  const auto diamond = md.find("| Diamond ($8d$) (not in the paper) | - | - | 0.31 ± ");
+  EXPECT_NE(diamond, std::string::npos) << md;
+  EXPECT_GT(diamond, md.find("| Bar (long $10d$ width) |")) << "after the paper's rows";
+  EXPECT_THROW(csd::check_shape("hexagon"), csd::InputError);
+  EXPECT_NO_THROW(csd::check_shape("square"));
+}
+
 TEST(Table, BadTables) {
   TempFile short_row("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,3\n", ".csv");
   expect_error<csd::ParseError>([&] { csd::read_runs(short_row.path()); },
                                 {short_row.path() + ":2:", "5 fields", "header 8"});
   TempFile no_q("source,shape,tmin,tmax\na,circle,1,2\n", ".csv");
   expect_error<csd::ParseError>([&] { csd::read_runs(no_q.path()); }, {"lacks a field"});
-  TempFile bad_shape("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,square,1,2,3,1,1,1\n",
+  TempFile bad_shape("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,hexagon,1,2,3,1,1,1\n",
                      ".csv");
   expect_error<csd::InputError>([&] { csd::read_runs(bad_shape.path()); },
-                                {"Unknown shape 'square'"});
+                                {"Unknown shape 'hexagon'"});
   TempFile nan("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,nan,1,1,1\n", ".csv");
   expect_error<csd::ParseError>([&] { csd::read_runs(nan.path()); }, {":2:", "not finite"});
 }
