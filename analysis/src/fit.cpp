@@ -143,12 +143,26 @@ void hac_error(LineFit &f, const std::vector<double> &z, const std::vector<doubl
   f.window = at.window;
   const auto cz = lag_sums(z);
   double v = cz[0];
-  for (std::size_t k = 1; k <= at.window && k < cz.size(); ++k)
-    v += 2 * cz[k];
+  std::size_t summed = at.window; // lags in the sum: the finite-sample bias grows with them
+  if (absolute) {
+    // Sub-Poisson increments make the sum a small difference of large terms, and a truncated
+    // sum then swings below zero (seen: a 30-time-unit silo window gave -0.04 at lag 15 between
+    // +0.10 and +0.13 at lags 10 and 17). Bartlett weights keep it >= 0 and smooth; over four
+    // windows they still count the anticorrelation nearly in full (over one window the errors
+    // were 1.2-1.4x too large: 83 % coverage for the sub-Poisson test below, 68 % over four).
+    summed = std::min(4 * at.window, cz.size() - 1);
+    for (std::size_t k = 1; k <= summed; ++k)
+      v += 2 * (1.0 - static_cast<double>(k) / static_cast<double>(summed + 1)) * cz[k];
+  } else {
+    for (std::size_t k = 1; k <= at.window && k < cz.size(); ++k)
+      v += 2 * cz[k];
+  }
   const double nd = static_cast<double>(z.size());
-  const double bias = 1.0 - fitted * (2.0 * static_cast<double>(at.window) + 1.0) / nd;
-  f.reliable = nd >= kMinCorrelationTimes * at.tau && bias > 0.5;
-  v /= std::max(bias, 0.5);
+  auto bias = [&](std::size_t lags) {
+    return 1.0 - fitted * (2.0 * static_cast<double>(lags) + 1.0) / nd;
+  };
+  f.reliable = nd >= kMinCorrelationTimes * at.tau && bias(at.window) > 0.5;
+  v /= std::max(bias(summed), 0.5);
   f.slope_err = std::max(std::sqrt(std::max(v, 0.0)), f.slope_err_ols);
 }
 
