@@ -1,33 +1,46 @@
 #!/usr/bin/env bash
-# Copy a sweep's results into docs/results/ (small text tables), so that make.sh can rebuild the
+# Copy sweeps' results into docs/results/ (small text tables), so that make.sh can rebuild the
 # report without the runs:
-#   bash docs/reproduction/collect.sh RUNS_DIR [STIFF_RUNS_DIR] [path/to/csd]
-# RUNS_DIR is an `inputs/sweep --runs` directory at the scene defaults (its scenes'
-# scene.run.csv, refreshed first by `inputs/sweep --analysis-only`), STIFF_RUNS_DIR the same
-# at kn = 2e8. Writes docs/results/runs.csv, runs-kn2e8.csv and scenes*.tsv (state,
-# status and wall time of every finished scene), with run sources named by scene, not by path.
+#   bash docs/reproduction/collect.sh [--csd PATH] [--stiff STIFF_RUNS] RUNS [RUNS ...]
+# Each RUNS is an `inputs/sweep --runs` directory at the scene defaults (the paper's grid,
+# grid-extra.tsv's shapes, ...); its scenes' scene.run.csv are refreshed first by
+# `inputs/sweep --analysis-only`. STIFF_RUNS is the same at kn = 2e8. Writes
+# docs/results/runs.csv, runs-kn2e8.csv and scenes*.tsv (status and wall time of every finished
+# scene), with run sources named by scene, not by path.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 res=$(cd "$here/../results" && pwd)
-csd=${3:-${SILO_CSD:-csd}}
-one() { # runs dir, output csv, output tsv
-  local runs=$1
-  # each finished scene's scene.run.csv, redone where csd is newer
-  python3 "$here/../../inputs/sweep" --runs "$runs" --analysis-only --csd "$csd" > /dev/null 2>&1 ||
-    true
+csd=${SILO_CSD:-csd}
+stiff=""
+while [[ $# -gt 0 && $1 == --* ]]; do
+  case $1 in
+    --csd) csd=$2; shift 2 ;;
+    --stiff) stiff=$2; shift 2 ;;
+    *) echo "collect.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+[[ $# -gt 0 ]] || { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
+
+one() { # output csv, output tsv, runs dirs...
+  local csv=$1 tsv=$2 csvs=() runs
+  shift 2
   shopt -s nullglob
-  local csvs=("$runs"/*/scene.run.csv)
-  [[ ${#csvs[@]} -gt 0 ]] || { echo "collect.sh: no scene.run.csv under $runs" >&2; exit 2; }
-  "$csd" table "${csvs[@]}" --format csv |
-    sed -E "s#^\"?$(cd "$runs" && pwd)/([^/]+)/scene\.series\.txt\"?,#\1,#" > "$2"
-  { printf 'scene\tstatus\tdischarge_time\tcounted\tremaining\tsegments\twall_s\n'
+  printf 'scene\tstatus\tdischarge_time\tcounted\tremaining\tsegments\twall_s\n' > "$tsv"
+  for runs in "$@"; do
+    # each finished scene's scene.run.csv, redone where csd is newer
+    python3 "$here/../../inputs/sweep" --runs "$runs" --analysis-only --csd "$csd" \
+      > /dev/null 2>&1 || true
+    csvs+=("$runs"/*/scene.run.csv)
     for d in "$runs"/*/scene.done; do
       local dir=${d%/scene.done}
       awk -v s="$(basename "$dir")" -v w="$(awk '{print $1}' "$dir/scene.wall" 2>/dev/null)" \
         '{v[$1] = $2} END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, v["status"], v["time"],
-                           v["counted"], v["remaining"], v["segments"], w}' "$d"
-    done; } > "$3"
-  echo "collect.sh: $2 ($(($(wc -l < "$2") - 1)) runs), $3" >&2
+                           v["counted"], v["remaining"], v["segments"], w}' "$d" >> "$tsv"
+    done
+  done
+  [[ ${#csvs[@]} -gt 0 ]] || { echo "collect.sh: no scene.run.csv under $*" >&2; exit 2; }
+  "$csd" table "${csvs[@]}" --format csv | sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' > "$csv"
+  echo "collect.sh: $csv ($(($(wc -l < "$csv") - 1)) runs), $tsv" >&2
 }
-one "$1" "$res/runs.csv" "$res/scenes.tsv"
-[[ -z ${2:-} ]] || one "$2" "$res/runs-kn2e8.csv" "$res/scenes-kn2e8.tsv"
+one "$res/runs.csv" "$res/scenes.tsv" "$@"
+[[ -z $stiff ]] || one "$res/runs-kn2e8.csv" "$res/scenes-kn2e8.tsv" "$stiff"
