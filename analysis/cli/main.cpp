@@ -714,7 +714,7 @@ int main(int argc, char **argv) {
       csd::PlotOptions po;
       po.outdir = plot_dir;
       po.run = !plot_nognu;
-      std::vector<std::string> files = csd::plot_vs_L(rows, "q_dfdt_vs_L", po);
+      std::vector<std::string> files = csd::plot_vs_L(rows, "q_dfdt_vs_L", po, sel);
       for (auto &f :
            csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g, sel), plot_g, "dfdt_vs_Q", po))
         files.push_back(f);

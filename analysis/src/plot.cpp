@@ -92,13 +92,13 @@ std::vector<std::string> plot_series(const Series &s, const RunResult &r, const 
 }
 
 std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::string &stem,
-                                   const PlotOptions &opt) {
+                                   const PlotOptions &opt, const FitSelection &sel) {
   std::map<double, std::vector<double>> qno; // W -> Q of runs without obstacle
   std::map<std::string, std::map<double, std::vector<const RunRow *>>> by; // shape -> W -> runs
   for (const auto &r : runs) {
     if (r.meta.shape == "none")
       qno[r.meta.W].push_back(r.Q_mass());
-    else
+    else if (r.Q * (r.tmax - r.tmin) >= sel.min_window_grains) // as the C_SD fit: no early clogs
       by[r.meta.shape][r.meta.W].push_back(&r);
   }
   std::vector<std::string> files;
