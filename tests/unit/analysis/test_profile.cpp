@@ -1,6 +1,7 @@
-// Averages of fix ave/time vector tables, and the exit fit recovering the self-similar forms of
-// Janda et al. (2012) from exact profiles.
+// Averages of fix ave/time vector tables, the exit fit recovering the self-similar forms of
+// Janda et al. (2012) from exact profiles, and what the load and vs-L figures draw.
 #include "csd/errors.h"
+#include "csd/plot.h"
 #include "csd/profile.h"
 
 #include <gtest/gtest.h>
@@ -102,4 +103,31 @@ TEST(Profile, LoadFigurePlotsTheNormalAndTangentialColumns) {
       EXPECT_EQ(cols[i][5] / per, p.rows[i][4] / (grains ? p.rows[i][8] : 1.0)); // ft
     }
   }
+}
+
+// The Q, |dF/dt| against L figure draws the runs the C_SD fit uses: a run that clogged with 40
+// grains in its window is not in the data file, the steady ones are.
+TEST(Plot, VsLLeavesOutTheRunsTheFitLeavesOut) {
+  std::vector<csd::RunRow> runs(3);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].meta = {"circle", 6, 4.0 + 4.0 * static_cast<double>(i), 1};
+    runs[i].Q = 10, runs[i].Q_err = 0.1, runs[i].dFdt = -2, runs[i].dFdt_err = 0.1;
+    runs[i].tmin = 0, runs[i].tmax = 100;
+  }
+  runs[0].tmax = 4; // 40 grains: clogged at once
+  csd::PlotOptions opt;
+  opt.outdir = ::testing::TempDir();
+  opt.run = false;
+  csd::plot_vs_L(runs, "vsl", opt);
+  std::ifstream dat(opt.outdir + "/vsl_circle.dat");
+  std::vector<double> L;
+  for (std::string line; std::getline(dat, line);)
+    if (!line.empty() && line[0] != '#') L.push_back(std::stod(line));
+  EXPECT_EQ(L, (std::vector<double>{8.0, 12.0}));
+  csd::plot_vs_L(runs, "vsl", opt, csd::FitSelection{0.0});
+  std::ifstream all(opt.outdir + "/vsl_circle.dat");
+  int n = 0;
+  for (std::string line; std::getline(all, line);)
+    n += !line.empty() && line[0] != '#';
+  EXPECT_EQ(n, 3);
 }
