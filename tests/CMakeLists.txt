@@ -7,6 +7,15 @@ if(SILO_BUILD_PLUGIN)
   add_subdirectory(lammps)
 endif()
 
+# The reproduction report: regenerates from the committed results; collect.sh merges new runs.
+if(SILO_BUILD_ANALYSIS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME docs.test_reproduction
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/test_reproduction.py)
+  set_tests_properties(docs.test_reproduction PROPERTIES TIMEOUT 300
+    ENVIRONMENT "SILO_CSD=$<TARGET_FILE:csd_cli>")
+endif()
+
 # The scene and sweep-runner tests (python3 standard library; each prints what it checks).
 if(SILO_BUILD_PLUGIN)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)

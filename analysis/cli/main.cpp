@@ -563,7 +563,8 @@ int main(int argc, char **argv) {
   bool plot_nognu = false;
   auto *plot = app.add_subcommand(
       "plot", "Figures from per-run results: Q and |dF/dt| vs L per W with Q_no (Figs. 3, 5), "
-              "|dF/dt| vs Q with C_SD lines (Figs. 4, 6); PNG + SVG via gnuplot");
+              "|dF/dt| vs Q with C_SD lines (Figs. 4, 6), C_SD vs bar width; PNG + SVG via "
+              "gnuplot");
   plot->add_option("runs", plot_files, "per-run CSV or JSON files")->required();
   plot->add_option("--out", plot_dir, "output directory (must exist)")->capture_default_str();
   plot->add_option("--g", plot_g, "gravity in the input's units")->capture_default_str();
@@ -717,6 +718,8 @@ int main(int argc, char **argv) {
       std::vector<std::string> files = csd::plot_vs_L(rows, "q_dfdt_vs_L", po, sel);
       for (auto &f :
            csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g, sel), plot_g, "dfdt_vs_Q", po))
+        files.push_back(f);
+      for (auto &f : csd::plot_vs_width(rows, plot_g, "csd_vs_width", po, sel))
         files.push_back(f);
       for (const auto &f : files)
         std::cout << f << "\n";

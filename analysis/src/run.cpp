@@ -20,6 +20,13 @@ void check_shape(const std::string &shape) {
                    "ellipse2, none (the paper's) or bar4, bar12, square, diamond.");
 }
 
+std::optional<double> bar_width(const std::string &shape) {
+  if (shape.size() < 4 || shape.compare(0, 3, "bar") != 0) return std::nullopt;
+  const std::string n = shape.substr(3);
+  if (n.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stod(n);
+}
+
 RunMeta meta_from_title(const std::string &title, RunMeta m) {
   const auto at = title.find("SiloCSD scene");
   if (at == std::string::npos) return m;

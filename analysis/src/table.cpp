@@ -154,6 +154,13 @@ RunRow row_from_json(const json &j, const std::string &path) {
 
 } // namespace
 
+std::optional<PaperCsd> paper_csd(const std::string &shape) {
+  for (const auto &p : kPaper)
+    if (shape == p.shape)
+      return PaperCsd{p.experiment, p.experiment_err, p.simulation, p.simulation_err};
+  return std::nullopt;
+}
+
 std::string shape_label(const std::string &shape) {
   for (const auto &p : kPaper)
     if (shape == p.shape) return p.label;

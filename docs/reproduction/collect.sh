@@ -1,31 +1,55 @@
 #!/usr/bin/env bash
 # Copy sweeps' results into docs/results/ (small text tables), so that make.sh can rebuild the
 # report without the runs:
-#   bash docs/reproduction/collect.sh [--csd PATH] [--stiff STIFF_RUNS] RUNS [RUNS ...]
+#   bash docs/reproduction/collect.sh [--csd PATH] [--replace] [--stiff STIFF_RUNS] [RUNS ...]
 # Each RUNS is an `inputs/sweep --runs` directory at the scene defaults (the paper's grid,
 # grid-extra.tsv's shapes, ...); its scenes' scene.run.csv are refreshed first by
 # `inputs/sweep --analysis-only`. STIFF_RUNS is the same at kn = 2e8. Writes
 # docs/results/runs.csv, runs-kn2e8.csv and scenes*.tsv (status and wall time of every finished
-# scene), with run sources named by scene, not by path.
+# scene), with run sources named by scene, not by path. The committed tables are merged into,
+# not overwritten: a scene found under RUNS replaces its row, the other rows stay, so a grid run
+# over several sessions (whose runs directories do not survive) accumulates. --replace starts
+# the tables afresh from RUNS alone.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 res=$(cd "$here/../results" && pwd)
 csd=${SILO_CSD:-csd}
 stiff=""
+replace=0
 while [[ $# -gt 0 && $1 == --* ]]; do
   case $1 in
     --csd) csd=$2; shift 2 ;;
     --stiff) stiff=$2; shift 2 ;;
+    --replace) replace=1; shift ;;
     *) echo "collect.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
-[[ $# -gt 0 ]] || { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
+[[ $# -gt 0 || -n $stiff ]] || { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# merge NEW into the committed table OLD (same header; rows keyed by their first field, NEW's
+# win), sorted by that key after the header
+merge() { # old new sep
+  local old=$1 new=$2 sep=$3
+  if [[ $replace == 1 || ! -s $old ]]; then cp "$new" "$old"; return; fi
+  if [[ $(head -1 "$old") != "$(head -1 "$new")" ]]; then
+    echo "collect.sh: $old has other columns than csd's table now; rerun the scenes and collect" \
+      "them with --replace (rows of older analyses cannot be redone without their series)" >&2
+    exit 2
+  fi
+  { head -1 "$new"
+    awk -F"$sep" 'NR == FNR {if (FNR > 1) seen[$1] = 1; next} FNR > 1 && !($1 in seen)' \
+      "$new" "$old" | cat - <(tail -n +2 "$new") | LC_ALL=C sort -t"$sep" -k1,1
+  } > "$tmp/merged"
+  mv "$tmp/merged" "$old"
+}
 
 one() { # output csv, output tsv, runs dirs...
   local csv=$1 tsv=$2 csvs=() runs
   shift 2
   shopt -s nullglob
-  printf 'scene\tstatus\tdischarge_time\tcounted\tremaining\tsegments\twall_s\n' > "$tsv"
+  printf 'scene\tstatus\tdischarge_time\tcounted\tremaining\tsegments\twall_s\n' > "$tmp/tsv"
   for runs in "$@"; do
     # each finished scene's scene.run.csv, redone where csd is newer
     python3 "$here/../../inputs/sweep" --runs "$runs" --analysis-only --csd "$csd" \
@@ -35,12 +59,15 @@ one() { # output csv, output tsv, runs dirs...
       local dir=${d%/scene.done}
       awk -v s="$(basename "$dir")" -v w="$(awk '{print $1}' "$dir/scene.wall" 2>/dev/null)" \
         '{v[$1] = $2} END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, v["status"], v["time"],
-                           v["counted"], v["remaining"], v["segments"], w}' "$d" >> "$tsv"
+                           v["counted"], v["remaining"], v["segments"], w}' "$d" >> "$tmp/tsv"
     done
   done
   [[ ${#csvs[@]} -gt 0 ]] || { echo "collect.sh: no scene.run.csv under $*" >&2; exit 2; }
-  "$csd" table "${csvs[@]}" --format csv | sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' > "$csv"
-  echo "collect.sh: $csv ($(($(wc -l < "$csv") - 1)) runs), $tsv" >&2
+  "$csd" table "${csvs[@]}" --format csv |
+    sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' > "$tmp/csv"
+  merge "$csv" "$tmp/csv" ,
+  merge "$tsv" "$tmp/tsv" $'\t'
+  echo "collect.sh: $csv ($(($(wc -l < "$csv") - 1)) runs, ${#csvs[@]} from $*), $tsv" >&2
 }
-one "$res/runs.csv" "$res/scenes.tsv" "$@"
+[[ $# -eq 0 ]] || one "$res/runs.csv" "$res/scenes.tsv" "$@"
 [[ -z $stiff ]] || one "$res/runs-kn2e8.csv" "$res/scenes-kn2e8.tsv" "$stiff"

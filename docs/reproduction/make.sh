@@ -12,6 +12,7 @@ csd=${1:-${SILO_CSD:-csd}}
 command -v "$csd" >/dev/null || { echo "make.sh: no csd ($csd); give its path" >&2; exit 2; }
 figs=$here/figs
 mkdir -p "$figs"
+rm -f "$figs"/*.dat "$figs"/*.gp "$figs"/*.png "$figs"/*.svg # only what these results draw
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -55,14 +56,16 @@ done
 ratio=""
 cl=$(col "$runs" L); cq=$(col "$runs" Q); cqm=$(col "$runs" Q_mass); cqme=$(col "$runs" Q_mass_err)
 cf=$(col "$runs" dFdt); cfe=$(col "$runs" dFdt_err); ct0=$(col "$runs" tmin); ct1=$(col "$runs" tmax)
+cols=(-v cw="$cw" -v cl="$cl" -v cq="$cq" -v cqm="$cqm" -v cqme="$cqme" -v cf="$cf" -v cfe="$cfe"
+  -v c0="$ct0" -v c1="$ct1")
+# awk: one run's |dF/dt| / (g Q_mass) with its error to p decimals, * if the fits leave it out
+ratio_fn='function ratio(p,   r, e) {r = -$cf / $cqm; e = (r > 0 ? r : -r) * sqrt(($cfe / $cf) ^ 2 + ($cqme / $cqm) ^ 2)
+  return sprintf("%." p "f ± %." p "f%s", r, e, $cq * ($c1 - $c0) < 200 ? "*" : "")}'
 for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
   ratio+="W = $W d (runs left out of the fits marked *):"$'\n\n'
-  ratio+=$(awk -F, -v w="$W" -v cw="$cw" -v cl="$cl" -v cq="$cq" -v cqm="$cqm" -v cqme="$cqme" \
-      -v cf="$cf" -v cfe="$cfe" -v c0="$ct0" -v c1="$ct1" '
+  ratio+=$(awk -F, -v w="$W" "${cols[@]}" "$ratio_fn"'
     NR == 1 || $cw != w || $2 == "none" {next}
-    {r = -$cf / $cqm; e = (r > 0 ? r : -r) * sqrt(($cfe / $cf) ^ 2 + ($cqme / $cqm) ^ 2)
-     v[$2, $cl] = sprintf("%.2f ± %.2f%s", r, e, $cq * ($c1 - $c0) < 200 ? "*" : "")
-     L[$cl] = 1; S[$2] = 1}
+    {v[$2, $cl] = ratio(2); L[$cl] = 1; S[$2] = 1}
     END {n = 0; for (l in L) ls[++n] = l + 0
          for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (ls[j] < ls[i]) {t = ls[i]; ls[i] = ls[j]; ls[j] = t}
          printf "| shape |"; for (i = 1; i <= n; i++) printf " L = %g |", ls[i]; print ""
@@ -90,12 +93,43 @@ check=$(awk -F, 'NR == 1 {next} $2 != "" {
          print "|---|---|---|---|---|---|"}' "$res/csd.csv")
 
 stiff="(no stiff runs committed yet)"
-if [[ -s $res/runs-kn2e8.csv ]]; then
-  "$csd" fit "$res/runs-kn2e8.csv" --csv -o "$tmp/stiff.csv"
-  stiff=$(awk -F, 'NR == FNR {if (FNR > 1) soft[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
-      FNR > 1 && $2 != "" {printf "| %s | %.3f ± %.3f (%s runs) | %s |\n", $1, $2, $3, $4, soft[$1]}
-      BEGIN {print "| shape | kn = 2e8 | kn = 2e5 (all runs) |"; print "|---|---|---|"}' \
-    "$res/csd.csv" "$tmp/stiff.csv")
+hard=$res/runs-kn2e8.csv
+if [[ -s $hard ]]; then
+  [[ $(head -1 "$hard") == "$(head -1 "$runs")" ]] ||
+    { echo "make.sh: $hard and $runs have different columns" >&2; exit 2; }
+  # the soft runs of the same scenes (shape, W, L), fitted alone: the like-for-like comparison
+  awk -F, -v cw="$cw" -v cl="$cl" 'NR == FNR {if (FNR > 1) s[$2, $cw, $cl + 0] = 1; next}
+    FNR == 1 || (($2, $cw, $cl + 0) in s)' "$hard" "$runs" > "$tmp/soft.csv"
+  "$csd" fit "$hard" --csv -o "$tmp/hard.fit.csv"
+  "$csd" fit "$tmp/soft.csv" --csv -o "$tmp/soft.fit.csv"
+  stiff=$(awk -F, 'FILENAME == ARGV[1] {if (FNR > 1) all[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
+      FILENAME == ARGV[2] {if (FNR > 1 && $2 != "") same[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
+      FNR > 1 && $2 != "" {printf "| %s | %.3f ± %.3f (%s runs) | %s | %s |\n", $1, $2, $3, $4, same[$1], all[$1]}
+      BEGIN {print "| shape | kn = 2e8 | kn = 2e5, the same scenes | kn = 2e5, all runs |"; print "|---|---|---|---|"}' \
+    "$res/csd.csv" "$tmp/soft.fit.csv" "$tmp/hard.fit.csv")
+  stiff+=$'\n\nRun by run, |dF/dt| / (g Q_mass) (* = left out of the fits):\n\n'
+  stiff+=$(awk -F, "${cols[@]}" "$ratio_fn"'
+    FNR == 1 {next}
+    NR == FNR {soft[$2, $cw, $cl + 0] = ratio(3); next}
+    {printf "| %s | %g | %g | %s | %s |\n", $2, $cw, $cl, ratio(3), soft[$2, $cw, $cl + 0]}
+    BEGIN {print "| shape | W | L | kn = 2e8 | kn = 2e5 |"; print "|---|---|---|---|---|"}' \
+    "$tmp/soft.csv" "$hard")
+fi
+
+# C_SD of the bars against their width, from the series of csd plot's csd_vs_width.dat
+width="(fewer than two bar widths fitted)"
+if [[ -s $figs/csd_vs_width.dat ]]; then
+  width=$(awk '/^# / && NR > 1 {k++; name[k] = substr($0, 3); next} /^#/ || NF == 0 {next}
+      {v[k, $1] = sprintf("%.3f ± %.3f", $2, $3); w[$1] = 1}
+      END {printf "| bar width (d) |"; for (i = 1; i <= k; i++) printf " %s |", name[i]; print ""
+           printf "|---|"; for (i = 1; i <= k; i++) printf "---|"; print ""
+           n = 0; for (x in w) ws[++n] = x + 0
+           for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (ws[j] < ws[i]) {t = ws[i]; ws[i] = ws[j]; ws[j] = t}
+           for (j = 1; j <= n; j++) {printf "| %g |", ws[j]
+             for (i = 1; i <= k; i++) {x = ""; for (y in w) if (y + 0 == ws[j]) x = v[i, y]
+               printf " %s |", (x == "" ? "-" : x)}
+             print ""}}' "$figs/csd_vs_width.dat")
+  width+=$'\n\n![C_SD against bar width](reproduction/figs/csd_vs_width.png)'
 fi
 
 shots=""
@@ -123,6 +157,7 @@ while IFS= read -r line; do
     @WBAND@) printf '%s\n' "$wband" ;;
     @BEVERLOO@) sed 's|^|    |' "$tmp/beverloo.txt" ;;
     @STIFF@) printf '%s\n' "$stiff" ;;
+    @WIDTH@) printf '%s\n' "$width" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;
     @EXCLUDED@) printf '%s\n' "$excluded" ;;

@@ -35,6 +35,12 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
 std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
                                   const std::vector<ShapeFit> &fits, double g,
                                   const std::string &stem, const PlotOptions &opt);
+// C_SD of the bars (shapes bar<N>) against their width N d: one series per exit width W and one
+// over all runs together (each a `fit_by_shape` of those runs), beside the paper's simulation
+// values. Returns no files when fewer than two bar widths have a fit.
+std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,
+                                       const std::string &stem, const PlotOptions &opt,
+                                       const FitSelection &sel = {});
 // Q_no against W with the fitted Beverloo curve.
 std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
                                        const BeverlooFit &fit, const std::string &stem,

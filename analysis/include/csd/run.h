@@ -7,6 +7,7 @@
 #include "csd/series.h"
 #include "csd/window.h"
 
+#include <optional>
 #include <string>
 
 namespace csd {
@@ -55,6 +56,10 @@ RunRow to_row(const RunResult &r);
 
 // Names accepted for RunMeta::shape; throws InputError for anything else.
 void check_shape(const std::string &shape);
+
+// Width (d) of a bar obstacle named "bar<N>" (N d wide, one grain thick); nullopt for any other
+// shape.
+std::optional<double> bar_width(const std::string &shape);
 
 // The scene a series file names in its title: inputs/in.silo writes "SiloCSD scene shape=...
 // W=... L=... seed=..." into the first header line of its fix ave/time file. Fields the title

@@ -58,8 +58,8 @@ struct ContactResult {
   double restitution = 1; // e = rebound speed / impact speed
   double delta_max = 0;   // largest overlap (length), undamped
   double dt_damping = 0;  // 2 / (largest dashpot rate): velocity Verlet's stability limit (time)
-  double dt_max = 0;  // min(t_c, dt_damping) / warn_divisor: recommended largest time step
-  double dt_hard = 0; // min(t_c / fail_divisor, dt_damping): beyond this, refuse
+  double dt_max = 0;      // min(t_c, dt_damping) / warn_divisor: recommended largest time step
+  double dt_hard = 0;     // min(t_c / fail_divisor, dt_damping): beyond this, refuse
 };
 
 // Throws InputError for non-positive kn, mass, radius or v, negative damping, or an overdamped

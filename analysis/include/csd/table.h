@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,13 @@ std::vector<RunRow> read_runs(const std::string &path);
 nlohmann::json shapes_json(const std::vector<ShapeFit> &fits);
 void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits);
 void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits);
+
+// The paper's Table I for one shape: C_SD and its standard error from experiment and from
+// simulation (NAN where the paper gives none); nullopt for a shape the paper did not study.
+struct PaperCsd {
+  double experiment, experiment_err, simulation, simulation_err;
+};
+std::optional<PaperCsd> paper_csd(const std::string &shape);
 
 // Human name of a shape as in the paper's Table I ("Inverted triangle", "Bar (short 6d width)").
 std::string shape_label(const std::string &shape);

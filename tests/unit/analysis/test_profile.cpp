@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 
 namespace {
@@ -130,4 +131,50 @@ TEST(Plot, VsLLeavesOutTheRunsTheFitLeavesOut) {
   for (std::string line; std::getline(all, line);)
     n += !line.empty() && line[0] != '#';
   EXPECT_EQ(n, 3);
+}
+
+// The C_SD-against-bar-width figure fits each W's bars and all runs together: bars 4 d and 8 d
+// at W = 6 d with |dF/dt| / (g Q_mass) = 0.2 and 0.4, bar 8 d at W = 10 d with 0.5, a circle
+// (not a bar) that must not appear; the paper's point is bar8's simulation value.
+TEST(Plot, VsWidthFitsTheBarsPerExitWidth) {
+  auto run = [](const std::string &shape, double W, double ratio, double L) {
+    csd::RunRow r;
+    r.meta = {shape, W, L, 1};
+    r.Q = 10 + L, r.Q_err = 0.1, r.tmin = 0, r.tmax = 100;
+    r.dFdt = -ratio * r.Q_mass(), r.dFdt_err = 0.01;
+    return r;
+  };
+  const std::vector<csd::RunRow> runs = {run("bar4", 6, 0.2, 4),  run("bar4", 6, 0.2, 8),
+                                         run("bar8", 6, 0.4, 4),  run("bar8", 6, 0.4, 8),
+                                         run("bar8", 10, 0.5, 4), run("circle", 6, 0.9, 4)};
+  csd::PlotOptions opt;
+  opt.outdir = ::testing::TempDir();
+  opt.run = false;
+  ASSERT_FALSE(csd::plot_vs_width(runs, 1.0, "width", opt).empty());
+  std::ifstream dat(opt.outdir + "/width.dat");
+  std::map<std::string, std::vector<std::pair<double, double>>> blocks;
+  std::string block;
+  for (std::string line; std::getline(dat, line);) {
+    if (line.rfind("# ", 0) == 0)
+      block = line.substr(2);
+    else if (!line.empty()) {
+      std::istringstream in(line);
+      double w, c, e;
+      in >> w >> c >> e;
+      blocks[block].emplace_back(w, c);
+    }
+  }
+  ASSERT_EQ(blocks["W = 6 d"].size(), 2u);
+  EXPECT_EQ(blocks["W = 6 d"][0].first, 4.0);
+  EXPECT_NEAR(blocks["W = 6 d"][0].second, 0.2, 1e-9);
+  EXPECT_NEAR(blocks["W = 6 d"][1].second, 0.4, 1e-9);
+  ASSERT_EQ(blocks["W = 10 d"].size(), 1u);
+  EXPECT_NEAR(blocks["W = 10 d"][0].second, 0.5, 1e-9);
+  ASSERT_EQ(blocks["all W"].size(), 2u); // bar8 over both W lies between 0.4 and 0.5
+  EXPECT_GT(blocks["all W"][1].second, 0.4);
+  EXPECT_LT(blocks["all W"][1].second, 0.5);
+  ASSERT_EQ(blocks["paper (simulation)"].size(), 1u);
+  EXPECT_EQ(blocks["paper (simulation)"][0], (std::pair<double, double>{8.0, 0.324}));
+  // one bar width only: no figure
+  EXPECT_TRUE(csd::plot_vs_width({runs[2], runs[3]}, 1.0, "width1", opt).empty());
 }

@@ -154,6 +154,15 @@ TEST(Table, ShapesBeyondThePaperFollowTableI) {
   EXPECT_GT(diamond, md.find("| Bar (long $10d$ width) |")) << "after the paper's rows";
   EXPECT_THROW(csd::check_shape("hexagon"), csd::InputError);
   EXPECT_NO_THROW(csd::check_shape("square"));
+  EXPECT_EQ(csd::bar_width("bar12"), 12.0);
+  EXPECT_EQ(csd::bar_width("bar4"), 4.0);
+  EXPECT_FALSE(csd::bar_width("bar"));
+  EXPECT_FALSE(csd::bar_width("barx"));
+  EXPECT_FALSE(csd::bar_width("circle"));
+  ASSERT_TRUE(csd::paper_csd("itriangle"));
+  EXPECT_EQ(csd::paper_csd("itriangle")->simulation_err, 0.014);
+  EXPECT_EQ(csd::paper_csd("itriangle")->experiment, 0.355);
+  EXPECT_FALSE(csd::paper_csd("square"));
 }
 
 TEST(Table, BadTables) {
