@@ -112,9 +112,8 @@ ContactResult contact(const ContactInput &in) {
   }
   // The dashpot alone, v' = -c v with c = gamma_n (Hooke) or gamma_n sqrt(R_eff delta) (Hertz,
   // largest at the deepest overlap), is integrated stably by velocity Verlet only for c dt < 2.
-  const double c = in.model == ContactModel::Hooke
-      ? in.gamma_n
-      : in.gamma_n * std::sqrt(r.reff * r.delta_max);
+  const double c =
+      in.model == ContactModel::Hooke ? in.gamma_n : in.gamma_n * std::sqrt(r.reff * r.delta_max);
   r.dt_damping = c > 0 ? 2 / c : std::numeric_limits<double>::infinity();
   const double tc = std::min(r.contact_time, r.contact_time_undamped);
   r.dt_max = std::min(tc / in.warn_divisor, r.dt_damping / in.warn_divisor);

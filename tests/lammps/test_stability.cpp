@@ -76,8 +76,7 @@ double hertz_contact_time(double kn, double v) {
 
 } // namespace
 
-TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer)
-{
+TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer) {
   for (const double kn : {2e8, 2e10}) {
     const Collision c = head_on(kn, 0.0, 1.0, 200);
     std::printf("kn=%g: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n", kn,

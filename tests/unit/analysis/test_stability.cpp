@@ -126,9 +126,9 @@ TEST(Stability, DampingLimit) {
   in.v = 1;
   const auto hertz = csd::contact(in);
   EXPECT_DOUBLE_EQ(hertz.dt_damping, 2.0 / (1e4 * std::sqrt(hertz.reff * hertz.delta_max)));
-  EXPECT_DOUBLE_EQ(hertz.dt_hard,    // the contact time binds
+  EXPECT_DOUBLE_EQ(hertz.dt_hard, // the contact time binds
                    std::min(hertz.contact_time, hertz.contact_time_undamped) / csd::kDtFailDivisor);
-  in.kn = 1e3;    // very soft and heavily damped: now the dashpot binds
+  in.kn = 1e3; // very soft and heavily damped: now the dashpot binds
   in.gamma_n = 3e4;
   const auto soft = csd::contact(in);
   EXPECT_DOUBLE_EQ(soft.dt_hard, soft.dt_damping);

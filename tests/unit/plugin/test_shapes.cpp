@@ -12,8 +12,7 @@ namespace {
 
 constexpr double EPS = 1e-9;
 
-void expect_box(const Grains &g, double d, double xlo, double xhi, double ylo, double yhi)
-{
+void expect_box(const Grains &g, double d, double xlo, double xhi, double ylo, double yhi) {
   const Box b = envelope(g.centres, d);
   EXPECT_NEAR(b.xlo, xlo, EPS);
   EXPECT_NEAR(b.xhi, xhi, EPS);
@@ -22,28 +21,26 @@ void expect_box(const Grains &g, double d, double xlo, double xhi, double ylo, d
 }
 
 // Every grain's nearest neighbour is within `spacing`, hence below one diameter: no gap.
-void expect_closed(const Grains &g, const Options &opt)
-{
+void expect_closed(const Grains &g, const Options &opt) {
   const double worst = largest_neighbour_distance(g.centres);
   EXPECT_LE(worst, opt.spacing * (1 + 1e-7));
   EXPECT_LT(worst, opt.diameter);
 }
 
-}    // namespace
+} // namespace
 
-TEST(Shapes, CircleCentresLieOnRadiusWidthMinusDiameterOverTwo)
-{
+TEST(Shapes, CircleCentresLieOnRadiusWidthMinusDiameterOverTwo) {
   Options opt;
   const Grains g = ellipse(17.0, 6.0, 8.0, 8.0, opt);
-  for (const Point &p : g.centres) EXPECT_NEAR(std::hypot(p.x - 17.0, p.y - 10.0), 3.5, 1e-6);
+  for (const Point &p : g.centres)
+    EXPECT_NEAR(std::hypot(p.x - 17.0, p.y - 10.0), 3.5, 1e-6);
   expect_box(g, 1.0, 13.0, 21.0, 6.0, 14.0);
   expect_closed(g, opt);
   EXPECT_NEAR(g.centre.x, 17.0, EPS);
   EXPECT_NEAR(g.centre.y, 10.0, EPS);
 }
 
-TEST(Shapes, EllipseEnvelopeIsRequestedBox)
-{
+TEST(Shapes, EllipseEnvelopeIsRequestedBox) {
   for (const double aspect : {1.584, 3.146}) {
     Options opt;
     const double w = 4.62, h = 4.62 * aspect;
@@ -57,10 +54,9 @@ TEST(Shapes, EllipseEnvelopeIsRequestedBox)
   }
 }
 
-TEST(Shapes, TriangleAndInvertedTriangleEnvelopes)
-{
+TEST(Shapes, TriangleAndInvertedTriangleEnvelopes) {
   Options opt;
-  const double h = 7.0 * std::sqrt(3.0) / 2.0 + 1.0;    // side of the centre triangle is 8 - d
+  const double h = 7.0 * std::sqrt(3.0) / 2.0 + 1.0; // side of the centre triangle is 8 - d
   const Grains up = triangle(17.0, 3.0, 8.0, false, opt);
   expect_box(up, 1.0, 13.0, 21.0, 3.0, 3.0 + h);
   expect_closed(up, opt);
@@ -69,37 +65,38 @@ TEST(Shapes, TriangleAndInvertedTriangleEnvelopes)
   expect_closed(down, opt);
   // apex up: the lowest row is the flat base, eight grains wide; apex down: one grain at ylow
   int low_up = 0, low_down = 0;
-  for (const Point &p : up.centres) low_up += std::fabs(p.y - 3.5) < EPS;
-  for (const Point &p : down.centres) low_down += std::fabs(p.y - 3.5) < EPS;
-  EXPECT_EQ(low_up, 15);    // 7 d of base at spacing 0.5, both ends
+  for (const Point &p : up.centres)
+    low_up += std::fabs(p.y - 3.5) < EPS;
+  for (const Point &p : down.centres)
+    low_down += std::fabs(p.y - 3.5) < EPS;
+  EXPECT_EQ(low_up, 15); // 7 d of base at spacing 0.5, both ends
   EXPECT_EQ(low_down, 1);
-  EXPECT_NEAR(up.centre.y, 3.5 + (h - 1.0) / 3.0, EPS);    // centroid of the centre triangle
+  EXPECT_NEAR(up.centre.y, 3.5 + (h - 1.0) / 3.0, EPS); // centroid of the centre triangle
 }
 
-TEST(Shapes, BarOneGrainThickIsOneRow)
-{
+TEST(Shapes, BarOneGrainThickIsOneRow) {
   Options opt;
   const Grains g = bar(17.0, 5.0, 6.0, 1.0, opt);
   expect_box(g, 1.0, 14.0, 20.0, 5.0, 6.0);
   expect_closed(g, opt);
-  EXPECT_EQ(g.centres.size(), 11u);    // 5 d between the end centres at 0.5 spacing
-  for (const Point &p : g.centres) EXPECT_NEAR(p.y, 5.5, EPS);
+  EXPECT_EQ(g.centres.size(), 11u); // 5 d between the end centres at 0.5 spacing
+  for (const Point &p : g.centres)
+    EXPECT_NEAR(p.y, 5.5, EPS);
 }
 
-TEST(Shapes, ThickBarAndFill)
-{
+TEST(Shapes, ThickBarAndFill) {
   Options opt;
   opt.fill = true;
   const Grains g = bar(0.0, 0.0, 10.0, 4.0, opt);
   expect_box(g, 1.0, -5.0, 5.0, 0.0, 4.0);
   // filled interior: a lattice point at the centre line exists
   bool centre = false;
-  for (const Point &p : g.centres) centre |= std::fabs(p.x) < EPS && std::fabs(p.y - 2.0) < EPS;
+  for (const Point &p : g.centres)
+    centre |= std::fabs(p.x) < EPS && std::fabs(p.y - 2.0) < EPS;
   EXPECT_TRUE(centre);
 }
 
-TEST(Shapes, PolygonGrainsStayInsideAndTouchEveryEdge)
-{
+TEST(Shapes, PolygonGrainsStayInsideAndTouchEveryEdge) {
   Options opt;
   const std::vector<Point> diamond = {{0, 0}, {4, 4}, {0, 8}, {-4, 4}};
   const Grains g = polygon(diamond, opt);
@@ -112,10 +109,10 @@ TEST(Shapes, PolygonGrainsStayInsideAndTouchEveryEdge)
     for (const Point &p : g.centres) {
       // distance from the centre to the edge's line, positive inside (counter-clockwise input)
       const double dist = ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x)) / len;
-      EXPECT_GE(dist, r - EPS);    // no grain sticks out
+      EXPECT_GE(dist, r - EPS); // no grain sticks out
       closest = std::min(closest, dist);
     }
-    EXPECT_NEAR(closest, r, EPS);    // grains touch the edge
+    EXPECT_NEAR(closest, r, EPS); // grains touch the edge
   }
   EXPECT_NEAR(g.centre.x, 0.0, EPS);
   EXPECT_NEAR(g.centre.y, 4.0, EPS);
@@ -123,8 +120,7 @@ TEST(Shapes, PolygonGrainsStayInsideAndTouchEveryEdge)
   expect_box(polygon({{0, 0}, {6, 0}, {6, 3}, {0, 3}}, opt), 1.0, 0.0, 6.0, 0.0, 3.0);
 }
 
-TEST(Shapes, FloorGapIsWAndRowSpansTheBox)
-{
+TEST(Shapes, FloorGapIsWAndRowSpansTheBox) {
   const Grains g = floor(0.0, 34.0, 0.0, 6.0, 17.0, 1.0);
   double left = -1e9, right = 1e9;
   for (const Point &p : g.centres) {
@@ -134,13 +130,12 @@ TEST(Shapes, FloorGapIsWAndRowSpansTheBox)
     EXPECT_LE(p.x + 0.5, 34.0 + EPS);
   }
   EXPECT_NEAR(right - left, 6.0, EPS);
-  EXPECT_EQ(g.centres.size(), 28u);    // 14 touching grains on each side of the gap
+  EXPECT_EQ(g.centres.size(), 28u); // 14 touching grains on each side of the gap
   EXPECT_TRUE(floor(0.0, 34.0, 0.0, 34.0, 17.0, 1.0).centres.empty());
   EXPECT_EQ(floor(0.0, 34.0, 0.0, 0.0, 17.0, 1.0).centres.size(), 34u);
 }
 
-TEST(Shapes, BadSizesAreRefusedWithTheReason)
-{
+TEST(Shapes, BadSizesAreRefusedWithTheReason) {
   Options opt;
   auto message = [](auto &&f) {
     try {
@@ -156,9 +151,13 @@ TEST(Shapes, BadSizesAreRefusedWithTheReason)
             "exit width W = 40.000000 is wider than the box (34.000000)");
   EXPECT_NE(message([&] { floor(0, 34, 0, 10, 2, 1); }).find("extends beyond the box"),
             std::string::npos);
-  EXPECT_EQ(message([&] { polygon({{0, 0}, {4, 4}, {4, 0}, {0, 4}}, opt); }),
+  EXPECT_EQ(message([&] {
+              polygon({{0, 0}, {4, 4}, {4, 0}, {0, 4}}, opt);
+            }),
             "polygon edges cross each other (it must be simple)");
-  EXPECT_NE(message([&] { polygon({{0, 0}, {10, 0}, {10, 0.6}, {0, 0.6}}, opt); }).find("too thin"),
+  EXPECT_NE(message([&] {
+              polygon({{0, 0}, {10, 0}, {10, 0.6}, {0, 0.6}}, opt);
+            }).find("too thin"),
             std::string::npos);
   Options wide;
   wide.spacing = 1.5;
@@ -166,8 +165,7 @@ TEST(Shapes, BadSizesAreRefusedWithTheReason)
 }
 
 // Outlines: arc length from the start point, outward normals, and the point at an arc length.
-TEST(Shapes, CircleOutlineStartsAtTheBottomAndRunsCounterClockwise)
-{
+TEST(Shapes, CircleOutlineStartsAtTheBottomAndRunsCounterClockwise) {
   const Grains g = ellipse(17.0, 6.0, 8.0, 8.0, Options());
   const Outline &o = g.outline;
   const double R = 3.5, P = 2.0 * M_PI * R;
@@ -187,8 +185,7 @@ TEST(Shapes, CircleOutlineStartsAtTheBottomAndRunsCounterClockwise)
   }
 }
 
-TEST(Shapes, TriangleOutlineEdgesVerticesAndStart)
-{
+TEST(Shapes, TriangleOutlineEdgesVerticesAndStart) {
   const Grains g = triangle(17.0, 3.0, 8.0, false, Options());
   const Outline &o = g.outline;
   const double side = 7.0, h = side * std::sqrt(3.0) / 2.0;
@@ -214,8 +211,7 @@ TEST(Shapes, TriangleOutlineEdgesVerticesAndStart)
   }
 }
 
-TEST(Shapes, ThinBarOutlineIsOpenLeftToRightFacingUp)
-{
+TEST(Shapes, ThinBarOutlineIsOpenLeftToRightFacingUp) {
   const Grains g = bar(17.0, 5.0, 6.0, 1.0, Options());
   const Outline &o = g.outline;
   EXPECT_FALSE(o.closed());
@@ -226,8 +222,7 @@ TEST(Shapes, ThinBarOutlineIsOpenLeftToRightFacingUp)
   EXPECT_NEAR(loc.tangent.x, 1.0, 1e-12);
 }
 
-TEST(Shapes, DiscRectangleAreaIsExact)
-{
+TEST(Shapes, DiscRectangleAreaIsExact) {
   const double r = 0.5, A = M_PI * r * r;
   EXPECT_NEAR(disc_rectangle_area({0, 0}, r, -1, 1, -1, 1), A, 1e-15);
   EXPECT_NEAR(disc_rectangle_area({0, 0}, r, 0, 1, -1, 1), 0.5 * A, 1e-15);
@@ -243,7 +238,7 @@ TEST(Shapes, DiscRectangleAreaIsExact)
   double sum = 0.0;
   for (int i = -3; i < 3; ++i)
     for (int j = -3; j < 3; ++j)
-      sum += disc_rectangle_area({0.13, -0.07}, r, 0.21 * i, 0.21 * (i + 1), 0.19 * j,
-                                 0.19 * (j + 1));
+      sum +=
+          disc_rectangle_area({0.13, -0.07}, r, 0.21 * i, 0.21 * (i + 1), 0.19 * j, 0.19 * (j + 1));
   EXPECT_NEAR(sum, A, 1e-14);
 }
