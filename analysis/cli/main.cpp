@@ -130,24 +130,32 @@ csd::Table read_table(const InputArgs &a, const std::string &file, std::string &
 // The scene of one file: the title's, with each option the user gave in its place (a warning
 // when they differ: the option wins, as asked, but a mislabelled run is easy to make).
 csd::RunMeta scene_of(const InputArgs &a, const std::string &file, const std::string &title) {
-  const csd::RunMeta header = csd::meta_from_title(title, csd::RunMeta{});
-  csd::RunMeta m = csd::meta_from_title(title, a.meta);
-  auto take = [&](CLI::Option *opt, const char *name, auto &field, auto given, auto in_title) {
+  // the title's fields, the options' values (defaults) for those it lacks; given options win
+  const csd::RunMeta in_title = csd::meta_from_title(title, a.meta);
+  csd::RunMeta m = in_title;
+  auto take = [&](CLI::Option *opt, const char *name, auto &field, auto given, auto titled) {
     if (!opt->count()) return;
     field = given;
-    if (title.find("SiloCSD scene") != std::string::npos && given != in_title)
+    if (given != titled)
       std::cerr << "csd: warning: " << file << ": --" << name << " " << given
-                << " differs from the file's title (" << name << "=" << in_title << "); using --"
+                << " differs from the file's title (" << name << "=" << titled << "); using --"
                 << name << "\n";
   };
-  take(a.shape_opt, "shape", m.shape, a.meta.shape, header.shape);
-  take(a.W_opt, "W", m.W, a.meta.W, header.W);
-  take(a.L_opt, "L", m.L, a.meta.L, header.L);
-  take(a.seed_opt, "seed", m.seed, a.meta.seed, header.seed);
+  take(a.shape_opt, "shape", m.shape, a.meta.shape, in_title.shape);
+  take(a.W_opt, "W", m.W, a.meta.W, in_title.W);
+  take(a.L_opt, "L", m.L, a.meta.L, in_title.L);
+  take(a.seed_opt, "seed", m.seed, a.meta.seed, in_title.seed);
   return m;
 }
 
-csd::Series load_series(InputArgs &a, const std::string &file, csd::RunMeta *meta = nullptr) {
+// One input file: its table, the series made from it and its scene.
+struct Loaded {
+  csd::Table table;
+  csd::Series series;
+  csd::RunMeta meta;
+};
+
+Loaded load(InputArgs &a, const std::string &file) {
   csd::SeriesOptions so = a.series;
   so.dt = a.dt;
   so.t0 = a.t0;
@@ -158,9 +166,26 @@ csd::Series load_series(InputArgs &a, const std::string &file, csd::RunMeta *met
     if (so.force == "f_obs[2]") so.force = "fy";
   }
   std::string title;
-  const csd::Table t = read_table(a, file, title);
-  if (meta) *meta = scene_of(a, file, title);
-  return csd::make_series(t, so, file);
+  Loaded l;
+  l.table = read_table(a, file, title);
+  l.meta = scene_of(a, file, title);
+  l.series = csd::make_series(l.table, so, file);
+  return l;
+}
+
+// Time per step: --dt, else from an ave/time file's TimeStep and time columns (nullopt if
+// neither tells it).
+std::optional<double> time_step(const InputArgs &a, const csd::Table &t, const std::string &file) {
+  if (a.dt || a.dump) return a.dt;
+  const std::size_t cs = t.find_name("TimeStep");
+  std::size_t ct = t.columns.size();
+  for (const char *n : {"v_time", "v_t", "time", "Time"})
+    if (ct == t.columns.size()) ct = t.find_name(n);
+  if (!a.series.time.empty()) ct = t.find(a.series.time, file);
+  if (cs < t.columns.size() && ct < t.columns.size() && t.rows() >= 2 &&
+      t.at(t.rows() - 1, cs) > t.at(0, cs))
+    return (t.at(t.rows() - 1, ct) - t.at(0, ct)) / (t.at(t.rows() - 1, cs) - t.at(0, cs));
+  return std::nullopt;
 }
 
 void finish_window_options(InputArgs &a) {
@@ -218,9 +243,9 @@ int cmd_run(InputArgs &a, bool as_json, bool as_csv, bool as_md, bool si,
   const std::vector<std::string> inputs =
       a.dump ? std::vector<std::string>{a.files.front()} : a.files;
   for (const auto &file : inputs) {
-    csd::RunMeta meta;
-    const csd::Series s = load_series(a, file, &meta);
-    const csd::RunResult r = csd::analyse_run(s, a.window, meta);
+    const Loaded in = load(a, file);
+    const csd::Series &s = in.series;
+    const csd::RunResult r = csd::analyse_run(s, a.window, in.meta);
     rows.push_back(csd::to_row(r));
     if (!plot_dir.empty()) {
       csd::PlotOptions po;
@@ -348,31 +373,18 @@ int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::siz
   std::set<std::string> shapes; // of the files, from their titles or --shape
   for (std::size_t i = 0; i < a.files.size(); ++i) {
     const auto &file = a.files[i];
-    csd::RunMeta meta;
-    const csd::Series s = load_series(a, file, &meta);
-    const csd::Window w = csd::find_window(s, a.window);
+    const Loaded in = load(a, file);
+    const csd::Window w = csd::find_window(in.series, a.window);
     std::optional<double> wpt;
     if (!logs.empty()) {
       const auto log = csd::read_log(logs.size() == 1 ? logs[0] : logs[i]);
-      std::optional<double> dt = a.dt;
-      if (!dt && !a.dump) { // time per step from the ave/time file's TimeStep and time columns
-        std::string title;
-        const csd::Table t = read_table(a, file, title);
-        const std::size_t cs = t.find_name("TimeStep");
-        std::size_t ct = t.columns.size();
-        for (const char *n : {"v_time", "v_t", "time", "Time"})
-          if (ct == t.columns.size()) ct = t.find_name(n);
-        if (!a.series.time.empty()) ct = t.find(a.series.time, file);
-        if (cs < t.columns.size() && ct < t.columns.size() && t.rows() >= 2 &&
-            t.at(t.rows() - 1, cs) > t.at(0, cs))
-          dt = (t.at(t.rows() - 1, ct) - t.at(0, ct)) / (t.at(t.rows() - 1, cs) - t.at(0, cs));
-      }
+      const std::optional<double> dt = time_step(a, in.table, file);
       if (!dt)
         throw csd::InputError("Cannot tell the time step for the wall-time rate; give --dt.");
       wpt = csd::wall_per_time(log, *dt, log_run);
     }
-    all.push_back(csd::convergence(s, w, meta, steps, wpt));
-    shapes.insert(meta.shape);
+    all.push_back(csd::convergence(in.series, w, in.meta, steps, wpt));
+    shapes.insert(in.meta.shape);
   }
   // Over several runs of one shape: C_SD at each span fraction.
   std::vector<json> csd_rows;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <regex>
 #include <sys/wait.h>
 
 using csdtest::data;
@@ -155,6 +156,14 @@ TEST(Cli, SceneComesFromTheSeriesTitle) {
   ASSERT_EQ(w.status, 0) << w.out;
   EXPECT_NE(w.out.find("--L 5 differs from the file's title (L=3.2); using --L"), std::string::npos)
       << w.out;
+  // a title without seed: --seed fills it in, with nothing to disagree with
+  const std::string noseed = std::regex_replace(series, std::regex(" seed=7"), "");
+  TempFile nf(noseed, ".txt");
+  const auto n = run_csd("run " + nf.path() + " --seed 9 --json", true);
+  ASSERT_EQ(n.status, 0) << n.out;
+  EXPECT_EQ(n.out.find("warning"), std::string::npos) << n.out;
+  EXPECT_NE(n.out.find("\"seed\": 9"), std::string::npos) << n.out;
+  EXPECT_NE(n.out.find("\"shape\": \"bar8\""), std::string::npos) << n.out;
 }
 
 TEST(Cli, StabilityJson) {
