@@ -123,47 +123,55 @@ Ols ols(const std::vector<double> &t, const std::vector<double> &y, std::size_t 
   return o;
 }
 
-// The variance of sum_j z_j for a stationary noise whose autocorrelation is that of eps, by the
-// lag covariances of z up to Sokal's window (of |rho| when `absolute`), divided by the
-// first-order bias of `fitted` absorbed parameters. Sets tau_int, window, reliable and slope_err
-// (never below the OLS error).
-void hac_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps, int fitted,
-               bool absolute) {
-  const auto rho = autocorrelation(eps);
-  AutocorrTime at = integrated_autocorr_time(rho);
-  if (absolute) {
-    // Anticorrelated noise (sub-Poisson increments) drives tau below 1 and Sokal's window to a
-    // lag or two, before the correlation has died out: the window then follows the range of
-    // |rho| instead, 1 + 2 sum |rho(k)| in place of tau.
-    std::vector<double> mag(rho.size());
-    std::transform(rho.begin(), rho.end(), mag.begin(), [](double r) { return std::fabs(r); });
-    at.window = integrated_autocorr_time(mag).window;
-  }
+// Sets tau_int, window, reliable and slope_err from v, the estimated variance of sum_j z_j over
+// `summed` lags of nz terms: v is divided by the first-order bias of `fitted` absorbed
+// parameters, and the error is never below the OLS one.
+void set_error(LineFit &f, const AutocorrTime &at, double v, std::size_t summed, std::size_t nz,
+               int fitted) {
   f.tau_int = at.tau;
   f.window = at.window;
-  const auto cz = lag_sums(z);
-  double v = cz[0];
-  std::size_t summed = at.window; // lags in the sum: the finite-sample bias grows with them
-  if (absolute) {
-    // Sub-Poisson increments make the sum a small difference of large terms, and a truncated
-    // sum then swings below zero (seen: a 30-time-unit silo window gave -0.04 at lag 15 between
-    // +0.10 and +0.13 at lags 10 and 17). Bartlett weights keep it >= 0 and smooth; over four
-    // windows they still count the anticorrelation nearly in full (over one window the errors
-    // were 1.2-1.4x too large: 83 % coverage for the sub-Poisson test below, 68 % over four).
-    summed = std::min(4 * at.window, cz.size() - 1);
-    for (std::size_t k = 1; k <= summed; ++k)
-      v += 2 * (1.0 - static_cast<double>(k) / static_cast<double>(summed + 1)) * cz[k];
-  } else {
-    for (std::size_t k = 1; k <= at.window && k < cz.size(); ++k)
-      v += 2 * cz[k];
-  }
-  const double nd = static_cast<double>(z.size());
+  const double nd = static_cast<double>(nz);
   auto bias = [&](std::size_t lags) {
     return 1.0 - fitted * (2.0 * static_cast<double>(lags) + 1.0) / nd;
   };
   f.reliable = nd >= kMinCorrelationTimes * at.tau && bias(at.window) > 0.5;
   v /= std::max(bias(summed), 0.5);
   f.slope_err = std::max(std::sqrt(std::max(v, 0.0)), f.slope_err_ols);
+}
+
+// The variance of sum_j z_j for a stationary noise whose autocorrelation is that of eps (a
+// line's residuals): the lag covariances of z summed up to Sokal's window.
+void truncated_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps,
+                     int fitted) {
+  const AutocorrTime at = integrated_autocorr_time(autocorrelation(eps));
+  const auto cz = lag_sums(z);
+  double v = cz[0];
+  for (std::size_t k = 1; k <= at.window && k < cz.size(); ++k)
+    v += 2 * cz[k];
+  set_error(f, at, v, at.window, z.size(), fitted);
+}
+
+// The same for eps the increments of a count, which are anticorrelated (sub-Poisson outflow):
+// that drives tau below 1 and Sokal's window to a lag or two, before the correlation has died
+// out, so the window follows the range of |rho| instead (1 + 2 sum |rho(k)| in place of tau).
+// The sum is then a small difference of large terms, and a truncated one swings below zero
+// (seen: a 30-time-unit silo window gave -0.04 at lag 15 between +0.10 and +0.13 at lags 10 and
+// 17). Bartlett weights keep it >= 0 and smooth; over four windows they still count the
+// anticorrelation nearly in full (over one window the errors were 1.2-1.4x too large: 83 %
+// coverage for the sub-Poisson test, 68 % over four).
+void bartlett_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps,
+                    int fitted) {
+  const auto rho = autocorrelation(eps);
+  AutocorrTime at = integrated_autocorr_time(rho);
+  std::vector<double> mag(rho.size());
+  std::transform(rho.begin(), rho.end(), mag.begin(), [](double r) { return std::fabs(r); });
+  at.window = integrated_autocorr_time(mag).window;
+  const auto cz = lag_sums(z);
+  const std::size_t summed = std::min(4 * at.window, cz.size() - 1);
+  double v = cz[0];
+  for (std::size_t k = 1; k <= summed; ++k)
+    v += 2 * (1.0 - static_cast<double>(k) / static_cast<double>(summed + 1)) * cz[k];
+  set_error(f, at, v, summed, z.size(), fitted);
 }
 
 } // namespace
@@ -178,7 +186,7 @@ LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std
   std::vector<double> z(o.f.n);
   for (std::size_t i = 0; i < o.f.n; ++i)
     z[i] = o.w[i] * o.e[i];
-  hac_error(o.f, z, o.e, 2, false);
+  truncated_error(o.f, z, o.e, 2);
   return o.f;
 }
 
@@ -195,7 +203,7 @@ LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, st
     eps[j - 1] = (y[begin + j] - y[begin + j - 1]) - o.f.slope * (t[begin + j] - t[begin + j - 1]);
     z[j - 1] = tail * eps[j - 1];
   }
-  hac_error(o.f, z, eps, 1, true);
+  bartlett_error(o.f, z, eps, 1);
   return o.f;
 }
 
