@@ -1,14 +1,17 @@
 #!/bin/bash
 # The snapshots of the paper's Fig. 5: each shape's scene (W = 6 d, L = 6.3 d, 1900 grains,
 # scene defaults, seed 5) 20 time units after the exit opened, by LAMMPS's dump image.
-#   bash docs/results/snapshots/make.sh [path/to/lmp_silo] [work directory]
-# About 10 minutes on one core (the fill takes most of it).
+#   bash docs/results/snapshots/make.sh [path/to/lmp_silo] [work directory] [shape ...]
+# (default: every shape, the paper's and those beyond it). About a minute per shape on one core
+# (the fill takes most of it).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${1:-${SILO_LMP:-lmp_silo}}
 work=${2:-$(mktemp -d)}
 in=$(cd "$here/../../../inputs" && pwd)/in.silo
-for s in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 none; do
+shift $(($# < 2 ? $# : 2))
+shapes=${*:-circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 none bar4 bar12 square diamond}
+for s in $shapes; do
   mkdir -p "$work/$s"
   (cd "$work/$s" && "$lmp" -in "$in" -var shape $s -var W 6 -var L 6.3 -var seed 5 \
      -var tmax 20 -var images 20 -var out scene -screen none -log scene.boot.log)
