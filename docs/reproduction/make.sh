@@ -132,10 +132,9 @@ if [[ -s $figs/csd_vs_width.dat ]]; then
   width+=$'\n\n![C_SD against bar width](reproduction/figs/csd_vs_width.png)'
 fi
 
-shots=""
-for f in "$res"/snapshots/*.png; do
-  [[ -e $f ]] || continue
-  shots+="![$(basename "$f" .png)](results/snapshots/$(basename "$f")) "
+shots="" # the paper's shapes first, then the others
+for s in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 none bar4 bar12 square diamond; do
+  [[ -e $res/snapshots/$s.png ]] && shots+="![$s](results/snapshots/$s.png) "
 done
 
 figlist=""
