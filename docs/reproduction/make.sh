@@ -134,7 +134,7 @@ fi
 
 shots="" # the paper's shapes first, then the others
 for s in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 none bar4 bar12 square diamond; do
-  [[ -e $res/snapshots/$s.png ]] && shots+="![$s](results/snapshots/$s.png) "
+  if [[ -e $res/snapshots/$s.png ]]; then shots+="![$s](results/snapshots/$s.png) "; fi
 done
 
 figlist=""
