@@ -57,7 +57,7 @@ ratio=""
 cl=$(col "$runs" L); cq=$(col "$runs" Q); cqm=$(col "$runs" Q_mass); cqme=$(col "$runs" Q_mass_err)
 cf=$(col "$runs" dFdt); cfe=$(col "$runs" dFdt_err); ct0=$(col "$runs" tmin); ct1=$(col "$runs" tmax)
 cols=(-v cw="$cw" -v cl="$cl" -v cq="$cq" -v cqm="$cqm" -v cqme="$cqme" -v cf="$cf" -v cfe="$cfe"
-  -v c0="$ct0" -v c1="$ct1")
+  -v c0="$ct0" -v c1="$ct1" -v cqe="$(col "$runs" Q_err)")
 # awk: one run's |dF/dt| / (g Q_mass) with its error to p decimals, * if the fits leave it out
 ratio_fn='function ratio(p,   r, e) {r = -$cf / $cqm; e = (r > 0 ? r : -r) * sqrt(($cfe / $cf) ^ 2 + ($cqme / $cqm) ^ 2)
   return sprintf("%." p "f ± %." p "f%s", r, e, $cq * ($c1 - $c0) < 200 ? "*" : "")}'
@@ -107,12 +107,14 @@ if [[ -s $hard ]]; then
       FNR > 1 && $2 != "" {printf "| %s | %.3f ± %.3f (%s runs) | %s | %s |\n", $1, $2, $3, $4, same[$1], all[$1]}
       BEGIN {print "| shape | kn = 2e8 | kn = 2e5, the same scenes | kn = 2e5, all runs |"; print "|---|---|---|---|"}' \
     "$res/csd.csv" "$tmp/soft.fit.csv" "$tmp/hard.fit.csv")
-  stiff+=$'\n\nRun by run, |dF/dt| / (g Q_mass) (* = left out of the fits):\n\n'
+  stiff+=$'\n\nRun by run, |dF/dt| / (g Q_mass) and Q (grains per time unit; * = left out of the fits):\n\n'
   stiff+=$(awk -F, "${cols[@]}" "$ratio_fn"'
     FNR == 1 {next}
-    NR == FNR {soft[$2, $cw, $cl + 0] = ratio(3); next}
-    {printf "| %s | %g | %g | %s | %s |\n", $2, $cw, $cl, ratio(3), soft[$2, $cw, $cl + 0]}
-    BEGIN {print "| shape | W | L | kn = 2e8 | kn = 2e5 |"; print "|---|---|---|---|---|"}' \
+    {q = sprintf("%.2f ± %.2f", $cq, $cqe)}
+    NR == FNR {soft[$2, $cw, $cl + 0] = ratio(3) " | " q; next}
+    {printf "| %s | %g | %g | %s | %s | %s |\n", $2, $cw, $cl, ratio(3), q, soft[$2, $cw, $cl + 0]}
+    BEGIN {print "| shape | W | L | C_SD, kn = 2e8 | Q, kn = 2e8 | C_SD, kn = 2e5 | Q, kn = 2e5 |"
+           print "|---|---|---|---|---|---|---|"}' \
     "$tmp/soft.csv" "$hard")
 fi
 
