@@ -9,6 +9,7 @@
 #include <map>
 #include <ostream>
 #include <sstream>
+#include <tuple>
 
 namespace csd {
 
@@ -405,12 +406,18 @@ void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) 
        << pull(p.simulation, p.simulation_err) << " | " << pull(p.experiment, p.experiment_err)
        << " |\n";
   }
-  // shapes the paper did not simulate, in the order fitted
-  for (const auto &f : fits) {
-    if (std::any_of(std::begin(kPaper), std::end(kPaper),
-                    [&](const PaperRow &p) { return f.shape == p.shape; }) ||
-        f.sources.empty())
-      continue;
+  // shapes the paper did not simulate: bars by width, then the others by name
+  std::vector<const ShapeFit *> others;
+  for (const auto &f : fits)
+    if (!paper_csd(f.shape) && !f.sources.empty()) others.push_back(&f);
+  auto key = [](const ShapeFit *f) {
+    const auto w = bar_width(f->shape);
+    return std::make_tuple(!w, w.value_or(0.0), f->shape);
+  };
+  std::sort(others.begin(), others.end(),
+            [&](const ShapeFit *a, const ShapeFit *b) { return key(a) < key(b); });
+  for (const ShapeFit *pf : others) {
+    const ShapeFit &f = *pf;
     os << "| " << shape_label(f.shape) << " (not in the paper) | - | - | " << fmt(f.origin.slope, 3)
        << " ± " << fmt(f.origin.slope_err, 2) << " | " << f.sources.size() << " | - | - |\n";
   }

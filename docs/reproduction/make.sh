@@ -30,12 +30,14 @@ col() { head -1 "$1" | tr ',' '\n' | grep -nx "$2" | cut -d: -f1; }
 
 # C_SD per exit width: the same fit over the runs of one W
 cw=$(col "$runs" W)
-perw="| shape | $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu |
+# the exit widths with obstacle runs (the no-obstacle runs enter only the Beverloo fit)
+widths=$(awk -F, -v c="$cw" 'NR > 1 && $c > 0 && $2 != "none" {print $c}' "$runs" | sort -nu)
+perw="| shape | $(printf '%s\n' $widths |
   awk '{printf "%sW = %s d", (NR > 1 ? " | " : ""), $1}') |"$'\n'
-nw=$(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu | wc -l)
+nw=$(printf '%s\n' $widths | wc -l)
 perw+="|---|$(printf '%.0s---|' $(seq "$nw"))"$'\n'
 declare -A cell
-for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
+for W in $widths; do
   awk -F, -v c="$cw" -v w="$W" 'NR == 1 || $c == w' "$runs" > "$tmp/w.csv"
   if "$csd" fit "$tmp/w.csv" --csv -o "$tmp/w.fit.csv" 2> /dev/null; then
     while IFS=, read -r shape c e n rest; do
@@ -46,7 +48,7 @@ for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu);
 done
 for shape in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond; do
   row="| $shape |"
-  for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
+  for W in $widths; do
     row+=" ${cell[$shape,$W]:--} |"
   done
   perw+="$row"$'\n'
@@ -61,7 +63,7 @@ cols=(-v cw="$cw" -v cl="$cl" -v cq="$cq" -v cqm="$cqm" -v cqme="$cqme" -v cf="$
 # awk: one run's |dF/dt| / (g Q_mass) with its error to p decimals, * if the fits leave it out
 ratio_fn='function ratio(p,   r, e) {r = -$cf / $cqm; e = (r > 0 ? r : -r) * sqrt(($cfe / $cf) ^ 2 + ($cqme / $cqm) ^ 2)
   return sprintf("%." p "f ± %." p "f%s", r, e, $cq * ($c1 - $c0) < 200 ? "*" : "")}'
-for W in $(awk -F, -v c="$cw" 'NR > 1 && $c > 0 {print $c}' "$runs" | sort -nu); do
+for W in $widths; do
   ratio+="W = $W d (runs left out of the fits marked *):"$'\n\n'
   ratio+=$(awk -F, -v w="$W" "${cols[@]}" "$ratio_fn"'
     NR == 1 || $cw != w || $2 == "none" {next}

@@ -5,7 +5,7 @@ set grid
 set key left top
 set xlabel 'bar width (d)'
 set ylabel 'C_{SD}'
-set xrange [5:11]
+set xrange [3:13]
 plot 'csd_vs_width.dat' index 0 u ($1+-0.15):2:3 w yerrorlines pt 7 lc 1 t 'W = 6 d', 'csd_vs_width.dat' index 1 u ($1+-0.05):2:3 w yerrorlines pt 7 lc 2 t 'W = 10 d', 'csd_vs_width.dat' index 2 u ($1+0.05):2:3 w yerrorlines pt 7 lc 3 t 'all W', 'csd_vs_width.dat' index 3 u ($1+0.15):2:3 w yerrorlines pt 6 lc 4 t 'paper (simulation)'
 set terminal svg size 800,600 enhanced
 set output 'csd_vs_width.svg'
@@ -13,5 +13,5 @@ set grid
 set key left top
 set xlabel 'bar width (d)'
 set ylabel 'C_{SD}'
-set xrange [5:11]
+set xrange [3:13]
 plot 'csd_vs_width.dat' index 0 u ($1+-0.15):2:3 w yerrorlines pt 7 lc 1 t 'W = 6 d', 'csd_vs_width.dat' index 1 u ($1+-0.05):2:3 w yerrorlines pt 7 lc 2 t 'W = 10 d', 'csd_vs_width.dat' index 2 u ($1+0.05):2:3 w yerrorlines pt 7 lc 3 t 'all W', 'csd_vs_width.dat' index 3 u ($1+0.15):2:3 w yerrorlines pt 6 lc 4 t 'paper (simulation)'

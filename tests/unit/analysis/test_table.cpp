@@ -144,7 +144,8 @@ TEST(Table, ShortClogWindowIsLeftOutAndListed) {
 TEST(Table, ShapesBeyondThePaperFollowTableI) {
   std::vector<csd::RunRow> rows;
   for (double q : {10.0, 20.0, 30.0})
-    rows.push_back(sample("diamond", 6, 3, q, 0.31 * q * csd::kGrainMass));
+    for (const char *shape : {"diamond", "bar12", "bar4", "square"})
+      rows.push_back(sample(shape, 6, 3, q, 0.31 * q * csd::kGrainMass));
   rows.push_back(sample("circle", 6, 3, 10.0, 0.36 * 10.0 * csd::kGrainMass));
   std::ostringstream os;
   csd::write_shapes_markdown(os, csd::fit_by_shape(rows));
@@ -152,6 +153,14 @@ TEST(Table, ShapesBeyondThePaperFollowTableI) {
   const auto diamond = md.find("| Diamond ($8d$) (not in the paper) | - | - | 0.31 ± ");
   EXPECT_NE(diamond, std::string::npos) << md;
   EXPECT_GT(diamond, md.find("| Bar (long $10d$ width) |")) << "after the paper's rows";
+  // beyond the paper: the bars by width (4 before 12, not by name), then the others by name
+  const auto bar4 = md.find("| Bar ($4d$ width) (not"), bar12 = md.find("| Bar ($12d$ width) (not"),
+             square = md.find("| Square ($8d$) (not");
+  ASSERT_NE(bar4, std::string::npos) << md;
+  EXPECT_GT(bar4, md.find("| Bar (long $10d$ width) |"));
+  EXPECT_LT(bar4, bar12);
+  EXPECT_LT(bar12, diamond);
+  EXPECT_LT(diamond, square);
   EXPECT_THROW(csd::check_shape("hexagon"), csd::InputError);
   EXPECT_NO_THROW(csd::check_shape("square"));
   EXPECT_EQ(csd::bar_width("bar12"), 12.0);
