@@ -17,6 +17,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 runs=$res/runs.csv
+# shapes in the report's order: the paper's, then those beyond it
+shapes="circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond"
 "$csd" fit "$runs" --csv -o "$res/csd.csv"
 "$csd" fit "$runs" --markdown -o "$res/csd.md"
 "$csd" fit "$runs" > "$tmp/fit.txt"
@@ -46,7 +48,7 @@ for W in $widths; do
     done < "$tmp/w.fit.csv"
   fi
 done
-for shape in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond; do
+for shape in $shapes; do
   row="| $shape |"
   for W in $widths; do
     row+=" ${cell[$shape,$W]:--} |"
@@ -65,15 +67,15 @@ ratio_fn='function ratio(p,   r, e) {r = -$cf / $cqm; e = (r > 0 ? r : -r) * sqr
   return sprintf("%." p "f ± %." p "f%s", r, e, $cq * ($c1 - $c0) < 200 ? "*" : "")}'
 for W in $widths; do
   ratio+="W = $W d (runs left out of the fits marked *):"$'\n\n'
-  ratio+=$(awk -F, -v w="$W" "${cols[@]}" "$ratio_fn"'
+  ratio+=$(awk -F, -v w="$W" -v shapes="$shapes" "${cols[@]}" "$ratio_fn"'
     NR == 1 || $cw != w || $2 == "none" {next}
     {v[$2, $cl] = ratio(2); L[$cl] = 1; S[$2] = 1}
     END {n = 0; for (l in L) ls[++n] = l + 0
          for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (ls[j] < ls[i]) {t = ls[i]; ls[i] = ls[j]; ls[j] = t}
          printf "| shape |"; for (i = 1; i <= n; i++) printf " L = %g |", ls[i]; print ""
          printf "|---|"; for (i = 1; i <= n; i++) printf "---|"; print ""
-         split("circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond", order, " ")
-         for (k = 1; k <= 12; k++) {s = order[k]; if (!(s in S)) continue
+         ns = split(shapes, order, " ")
+         for (k = 1; k <= ns; k++) {s = order[k]; if (!(s in S)) continue
            printf "| %s |", s
            for (i = 1; i <= n; i++) {x = v[s, ls[i]]; if (x == "") for (l in L) if (l + 0 == ls[i] && v[s, l] != "") x = v[s, l]
              printf " %s |", (x == "" ? "-" : x)}
@@ -137,7 +139,7 @@ if [[ -s $figs/csd_vs_width.dat ]]; then
 fi
 
 shots="" # the paper's shapes first, then the others
-for s in circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 none bar4 bar12 square diamond; do
+for s in ${shapes/ellipse2 /ellipse2 none }; do # no-obstacle scene after the paper's shapes
   if [[ -e $res/snapshots/$s.png ]]; then shots+="![$s](results/snapshots/$s.png) "; fi
 done
 

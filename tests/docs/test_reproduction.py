@@ -61,7 +61,7 @@ def test_collect_merges(tmp):
     header, rows = lines[0], lines[1:]
     # one committed scene rerun with another Q, and one new scene
     old = rows[0].split(",")
-    redo = [old[0], old[1]] + old[2:]
+    redo = list(old)
     qcol = header.split(",").index("Q")
     redo[qcol] = "123.5"
     new = list(redo)
