@@ -166,8 +166,11 @@ std::string shape_label(const std::string &shape) {
   for (const auto &p : kPaper)
     if (shape == p.shape) return p.label;
   if (shape == "none") return "No obstacle";
-  if (shape == "bar4") return "Bar ($4d$ width)";
-  if (shape == "bar12") return "Bar ($12d$ width)";
+  if (const auto w = bar_width(shape)) {
+    std::ostringstream o;
+    o << "Bar ($" << *w << "d$ width)";
+    return o.str();
+  }
   if (shape == "square") return "Square ($8d$)";
   if (shape == "diamond") return "Diamond ($8d$)";
   return shape;
