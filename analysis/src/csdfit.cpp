@@ -186,8 +186,10 @@ std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g,
       const double grains = r->Q * (r->tmax - r->tmin);
       if (grains < sel.min_window_grains) {
         std::ostringstream why;
-        why << "its window (t = " << r->tmin << " .. " << r->tmax << ") discharged " << grains
-            << " grains, fewer than " << sel.min_window_grains << (r->clogged ? " (clogged)" : "");
+        // Q (tmax - tmin) estimates the count; a fraction of a grain would be false precision.
+        why << "its window (t = " << r->tmin << " .. " << r->tmax << ") discharged about "
+            << std::lround(grains) << " grains, fewer than " << sel.min_window_grains
+            << (r->clogged ? " (clogged)" : "");
         f.excluded.push_back({r->source, why.str()});
         continue;
       }

@@ -100,13 +100,13 @@ TEST(Table, ShapeMarkdownFollowsTableI) {
   EXPECT_EQ(j["itriangle"]["runs"].size(), 3u);
 }
 
-// A run that clogged 4 time units after the opening (40 grains in its window) with a steep
+// A run that clogged 4 time units after the opening (41.2 grains in its window) with a steep
 // start-up slope is left out of the fit and listed; with --min-grains 0 it pulls C_SD away.
 TEST(Table, ShortClogWindowIsLeftOutAndListed) {
   std::vector<csd::RunRow> rows;
   for (double q : {10.0, 11.0, 12.0})
     rows.push_back(sample("circle", 6, 3, q, 0.36 * q * csd::kGrainMass)); // 505-606 grains
-  csd::RunRow clog = sample("circle", 6, 1.6, 10.0, 10.0);
+  csd::RunRow clog = sample("circle", 6, 1.6, 10.3, 10.0);
   clog.source = "runs/clogged";
   clog.tmin = 1, clog.tmax = 5, clog.clogged = true;
   clog.dFdt_err = 0.5; // 5 % "errors": it would dominate the fit
@@ -118,7 +118,7 @@ TEST(Table, ShortClogWindowIsLeftOutAndListed) {
   ASSERT_EQ(fits[0].excluded.size(), 1u);
   EXPECT_EQ(fits[0].excluded[0].source, "runs/clogged");
   EXPECT_EQ(fits[0].excluded[0].reason,
-            "its window (t = 1 .. 5) discharged 40 grains, fewer than 200 (clogged)");
+            "its window (t = 1 .. 5) discharged about 41 grains, fewer than 200 (clogged)");
   const auto j = csd::shapes_json(fits);
   EXPECT_EQ(j["circle"]["excluded"].size(), 1u);
   std::ostringstream csv;
