@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Copy sweeps' results into docs/results/ (small text tables), so that make.sh can rebuild the
 # report without the runs:
-#   bash docs/reproduction/collect.sh [--csd PATH] [--replace] [--stiff STIFF_RUNS] [RUNS ...]
+#   bash docs/reproduction/collect.sh [--csd PATH] [--replace] [--variant NAME VRUNS]... [RUNS ...]
 # Each RUNS is an `inputs/sweep --runs` directory at the scene defaults (the paper's grid,
 # grid-extra.tsv's shapes, ...); its scenes' scene.run.csv are refreshed first by
-# `inputs/sweep --analysis-only`. STIFF_RUNS is the same at kn = 2e8. Writes
-# docs/results/runs.csv, runs-kn2e8.csv and scenes*.tsv (status and wall time of every finished
-# scene), with run sources named by scene, not by path. The committed tables are merged into,
+# `inputs/sweep --analysis-only`. A VRUNS holds scenes run with other settings (`sweep --set`),
+# kept apart as variant NAME: kn2e8 (the paper's stiffness, --set kn=2e8), thick2 and thick4
+# (bars 2 and 4 d thick, --set bar_thick=2 or 4); make.sh compares each with the same scenes at
+# the defaults. Writes docs/results/runs.csv, runs-NAME.csv and scenes*.tsv (status and wall
+# time of every finished scene), with run sources named by scene, not by path. The committed tables are merged into,
 # not overwritten: a scene found under RUNS replaces its row, the other rows stay, so a grid run
 # over several sessions (whose runs directories do not survive) accumulates. --replace starts
 # the tables afresh from RUNS alone.
@@ -14,17 +16,21 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 res=$(cd "$here/../results" && pwd)
 csd=${SILO_CSD:-csd}
-stiff=""
+variants=()
 replace=0
 while [[ $# -gt 0 && $1 == --* ]]; do
   case $1 in
     --csd) csd=$2; shift 2 ;;
-    --stiff) stiff=$2; shift 2 ;;
+    --variant)
+      [[ $# -ge 3 && $2 =~ ^[A-Za-z0-9_-]+$ ]] ||
+        { echo "collect.sh: --variant needs a name (letters, digits, - or _) and a runs" \
+            "directory" >&2; exit 2; }
+      variants+=("$2" "$3"); shift 3 ;;
     --replace) replace=1; shift ;;
     *) echo "collect.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
-[[ $# -gt 0 || -n $stiff ]] || { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
+[[ $# -gt 0 || ${#variants[@]} -gt 0 ]] || { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -70,4 +76,6 @@ one() { # output csv, output tsv, runs dirs...
   echo "collect.sh: $csv ($(($(wc -l < "$csv") - 1)) runs, ${#csvs[@]} from $*), $tsv" >&2
 }
 [[ $# -eq 0 ]] || one "$res/runs.csv" "$res/scenes.tsv" "$@"
-[[ -z $stiff ]] || one "$res/runs-kn2e8.csv" "$res/scenes-kn2e8.tsv" "$stiff"
+for ((i = 0; i < ${#variants[@]}; i += 2)); do
+  one "$res/runs-${variants[i]}.csv" "$res/scenes-${variants[i]}.tsv" "${variants[i + 1]}"
+done

@@ -2,7 +2,8 @@
 # docs/reproduction.md and its figures from the committed results, without LAMMPS:
 #   bash docs/reproduction/make.sh [path/to/csd]
 # Reads docs/results/runs.csv (one row per scene of the grid, `csd table --format csv`),
-# docs/results/runs-kn2e8.csv (the stiff subset, optional) and docs/results/snapshots/*.png;
+# docs/results/runs-{kn2e8,thick2,thick4}.csv (some scenes with one setting changed, optional;
+# see collect.sh) and docs/results/snapshots/*.png;
 # writes docs/results/csd.csv (shape,csd,csd_err,runs,...), docs/results/csd.md, the figures in
 # docs/reproduction/figs/ and docs/reproduction.md from the prose in report.md.in.
 set -euo pipefail
@@ -96,31 +97,36 @@ check=$(awk -F, 'NR == 1 {next} $2 != "" {
   BEGIN {print "| shape | runs | left out | chi2/ndof | free-intercept slope | intercept |";
          print "|---|---|---|---|---|---|"}' "$res/csd.csv")
 
-stiff="(no stiff runs committed yet)"
-hard=$res/runs-kn2e8.csv
-if [[ -s $hard ]]; then
-  [[ $(head -1 "$hard") == "$(head -1 "$runs")" ]] ||
-    { echo "make.sh: $hard and $runs have different columns" >&2; exit 2; }
-  # the soft runs of the same scenes (shape, W, L), fitted alone: the like-for-like comparison
+# A variant (runs-NAME.csv: the same scenes with one setting changed) beside the default runs
+# of the same scenes (shape, W, L): their fits over those scenes and over all default runs, and
+# run by run |dF/dt| / (g Q_mass) and Q.
+variant() { # name, the variant's label, the defaults' label
+  local file=$res/runs-$1.csv new=$2 old=$3
+  if [[ ! -s $file ]]; then echo "(no runs-$1.csv committed yet)"; return; fi
+  [[ $(head -1 "$file") == "$(head -1 "$runs")" ]] ||
+    { echo "make.sh: $file and $runs have different columns" >&2; exit 2; }
   awk -F, -v cw="$cw" -v cl="$cl" 'NR == FNR {if (FNR > 1) s[$2, $cw, $cl + 0] = 1; next}
-    FNR == 1 || (($2, $cw, $cl + 0) in s)' "$hard" "$runs" > "$tmp/soft.csv"
-  "$csd" fit "$hard" --csv -o "$tmp/hard.fit.csv"
-  "$csd" fit "$tmp/soft.csv" --csv -o "$tmp/soft.fit.csv"
-  stiff=$(awk -F, 'FILENAME == ARGV[1] {if (FNR > 1) all[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
+    FNR == 1 || (($2, $cw, $cl + 0) in s)' "$file" "$runs" > "$tmp/same.csv"
+  "$csd" fit "$file" --csv -o "$tmp/variant.fit.csv"
+  "$csd" fit "$tmp/same.csv" --csv -o "$tmp/same.fit.csv"
+  awk -F, -v new="$new" -v old="$old" '
+      FILENAME == ARGV[1] {if (FNR > 1) all[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
       FILENAME == ARGV[2] {if (FNR > 1 && $2 != "") same[$1] = sprintf("%.3f ± %.3f (%s runs)", $2, $3, $4); next}
       FNR > 1 && $2 != "" {printf "| %s | %.3f ± %.3f (%s runs) | %s | %s |\n", $1, $2, $3, $4, same[$1], all[$1]}
-      BEGIN {print "| shape | kn = 2e8 | kn = 2e5, the same scenes | kn = 2e5, all runs |"; print "|---|---|---|---|"}' \
-    "$res/csd.csv" "$tmp/soft.fit.csv" "$tmp/hard.fit.csv")
-  stiff+=$'\n\nRun by run, |dF/dt| / (g Q_mass) and Q (grains per time unit; * = left out of the fits):\n\n'
-  stiff+=$(awk -F, "${cols[@]}" "$ratio_fn"'
+      BEGIN {printf "| shape | %s | %s, the same scenes | %s, all runs |\n", new, old, old; print "|---|---|---|---|"}' \
+    "$res/csd.csv" "$tmp/same.fit.csv" "$tmp/variant.fit.csv"
+  printf '\nRun by run, |dF/dt| / (g Q_mass) and Q (grains per time unit; * = left out of the fits):\n\n'
+  awk -F, -v new="$new" -v old="$old" "${cols[@]}" "$ratio_fn"'
     FNR == 1 {next}
     {q = sprintf("%.2f ± %.2f", $cq, $cqe)}
-    NR == FNR {soft[$2, $cw, $cl + 0] = ratio(3) " | " q; next}
-    {printf "| %s | %g | %g | %s | %s | %s |\n", $2, $cw, $cl, ratio(3), q, soft[$2, $cw, $cl + 0]}
-    BEGIN {print "| shape | W | L | C_SD, kn = 2e8 | Q, kn = 2e8 | C_SD, kn = 2e5 | Q, kn = 2e5 |"
-           print "|---|---|---|---|---|---|---|"}' \
-    "$tmp/soft.csv" "$hard")
-fi
+    NR == FNR {same[$2, $cw, $cl + 0] = ratio(3) " | " q; next}
+    {printf "| %s | %g | %g | %s | %s | %s |\n", $2, $cw, $cl, ratio(3), q, same[$2, $cw, $cl + 0]}
+    BEGIN {printf "| shape | W | L | C_SD, %s | Q, %s | C_SD, %s | Q, %s |\n", new, new, old, old
+           print "|---|---|---|---|---|---|---|"}' "$tmp/same.csv" "$file"
+}
+stiff=$(variant kn2e8 "kn = 2e8" "kn = 2e5")
+thick2=$(variant thick2 "2 d thick" "1 d thick")
+thick4=$(variant thick4 "4 d thick" "1 d thick")
 
 # C_SD of the bars against their width, from the series of csd plot's csd_vs_width.dat
 width="(fewer than two bar widths fitted)"
@@ -162,6 +168,8 @@ while IFS= read -r line; do
     @WBAND@) printf '%s\n' "$wband" ;;
     @BEVERLOO@) sed 's|^|    |' "$tmp/beverloo.txt" ;;
     @STIFF@) printf '%s\n' "$stiff" ;;
+    @THICK2@) printf '%s\n' "$thick2" ;;
+    @THICK4@) printf '%s\n' "$thick4" ;;
     @WIDTH@) printf '%s\n' "$width" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;

@@ -2,8 +2,8 @@
 """Test (a): every shape's scene builds, settles and starts to discharge, with the geometry
 W and L ask for, checked from the data LAMMPS wrote (not from the script).
 
-For each shape: inputs/in.silo with 250 soft grains, W = 6, L = 3.2, tmax = 4 (two chunks).
-Checks, per shape:
+For each shape, and for bar8 at bar_thick 3: inputs/in.silo with 250 soft grains, W = 6,
+L = 3.2, tmax = 4 (two chunks). Checks, per case:
   - LAMMPS exits 0 and writes scene.done (status maxtime) and the settle line of the log
     with a kinetic energy per grain below ke_settle;
   - scene.frozen.txt (dump of the frozen grains at the opening, %.17g): the floor (type 2)
@@ -33,6 +33,9 @@ W, L, YEXIT, XEXIT = 6, 3.2, 0.0, 17.0
 TOL = 1e-9
 PROFILED = ("circle", "triangle", "none")  # the optional profile outputs on; off for the rest
 PROFILE_VARS = ["-var", "profiles", "12", "-var", "tprof", "2"]
+# every shape at its defaults, and a bar made thicker: name -> (shape, style, width, height, vars)
+CASES = {s: (s, *v, []) for s, v in SHAPES.items()}
+CASES["bar8_thick3"] = ("bar8", "bar", 8.0, 3.0, ["-var", "bar_thick", "3"])
 
 
 def read_blocks(path):
@@ -79,20 +82,20 @@ def main():
     root = workdir("silo-shapes-")
     c.cleanup.append(root)
     print(f"work directory {root}; LAMMPS {lmp}")
-    for shape, (style, width, height) in SHAPES.items():
-        d = os.path.join(root, shape)
+    for name, (shape, style, width, height, extra) in CASES.items():
+        d = os.path.join(root, name)
         os.makedirs(d)
         r = run([lmp, "-in", IN_SILO, "-log", "scene.boot.log", "-screen", "none",
                  "-var", "shape", shape, "-var", "W", str(W), "-var", "L", str(L),
                  "-var", "ngrains", "250", "-var", "tmax", "4", "-var", "seed", "7",
-                 "-var", "out", "scene"] + (PROFILE_VARS if shape in PROFILED else []),
+                 "-var", "out", "scene"] + (PROFILE_VARS if shape in PROFILED else []) + extra,
                 cwd=d, timeout=300)
         if not c.check(r.returncode == 0 and os.path.exists(os.path.join(d, "scene.done")),
-                       f"{shape}: LAMMPS ran to the end (rc {r.returncode}, scene.done)"):
+                       f"{name}: LAMMPS ran to the end (rc {r.returncode}, scene.done)"):
             print(r.stdout[-2000:], r.stderr[-2000:])
             continue
         done = read_kv(os.path.join(d, "scene.done"))
-        c.check(done.get("status") == "maxtime", f"{shape}: status {done.get('status')} "
+        c.check(done.get("status") == "maxtime", f"{name}: status {done.get('status')} "
                 "(maxtime expected after 4 time units)")
         log = open(os.path.join(d, "scene.log")).read()
         settle = [l for l in log.splitlines() if l.startswith("SiloCSD: settled at")]
@@ -100,63 +103,63 @@ def main():
         if ok:
             ke, thr = float(settle[-1].split()[-3]), float(settle[-1].split()[-1])
             ok = ke < thr
-        c.check(ok, f"{shape}: settled ({settle[-1][9:] if settle else 'no settle line'})")
+        c.check(ok, f"{name}: settled ({settle[-1][9:] if settle else 'no settle line'})")
 
         grains = read_dump(os.path.join(d, "scene.frozen.txt"))
         floor = [g for g in grains if g["type"] == 2]
         obs = [g for g in grains if g["type"] == 3]
         lid = [g for g in grains if g["type"] == 4]
         c.check(all(abs(g["y"] - YEXIT) < TOL for g in floor) and len(floor) > 0,
-                f"{shape}: {len(floor)} floor grains, all centred on the exit plane y = {YEXIT}")
+                f"{name}: {len(floor)} floor grains, all centred on the exit plane y = {YEXIT}")
         left = max((g for g in floor if g["x"] < XEXIT), key=lambda g: g["x"])
         right = min((g for g in floor if g["x"] > XEXIT), key=lambda g: g["x"])
         gap = (right["x"] - right["radius"]) - (left["x"] + left["radius"])
         mid = 0.5 * ((right["x"] - right["radius"]) + (left["x"] + left["radius"]))
         c.check(abs(gap - W) < TOL and abs(mid - XEXIT) < TOL,
-                f"{shape}: floor gap {gap:.12g} == W = {W}, centred at {mid:.12g}")
-        c.check(not lid, f"{shape}: the lid is gone ({len(lid)} type-4 grains)")
+                f"{name}: floor gap {gap:.12g} == W = {W}, centred at {mid:.12g}")
+        c.check(not lid, f"{name}: the lid is gone ({len(lid)} type-4 grains)")
         if style == "none":
-            c.check(not obs, f"{shape}: no obstacle grains ({len(obs)})")
+            c.check(not obs, f"{name}: no obstacle grains ({len(obs)})")
         else:
             lo = min(g["y"] - g["radius"] for g in obs)
             hi = max(g["y"] + g["radius"] for g in obs)
             xl = min(g["x"] - g["radius"] for g in obs)
             xh = max(g["x"] + g["radius"] for g in obs)
             c.check(abs((lo - YEXIT) - L) < TOL,
-                    f"{shape}: lowest envelope point - yexit = {lo - YEXIT:.12g} == L = {L}")
+                    f"{name}: lowest envelope point - yexit = {lo - YEXIT:.12g} == L = {L}")
             c.check(abs((xh - xl) - width) < TOL and abs((hi - lo) - height) < TOL,
-                    f"{shape}: envelope {xh - xl:.12g} x {hi - lo:.12g} == {width:.6g} x "
+                    f"{name}: envelope {xh - xl:.12g} x {hi - lo:.12g} == {width:.6g} x "
                     f"{height:.6g}")
             c.check(abs(0.5 * (xl + xh) - XEXIT) < TOL,
-                    f"{shape}: centred at x = {0.5 * (xl + xh):.12g}")
+                    f"{name}: centred at x = {0.5 * (xl + xh):.12g}")
 
         header, cols, rows = read_series(os.path.join(d, "scene.series.txt"))
         want = ["TimeStep", "v_time", "f_out[1]", "f_out[2]"] + (
             ["v_noobs_fx", "v_noobs_fy", "v_noobs_tz", "v_noobs_nc"] if style == "none"
             else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"])
-        c.check(cols == want, f"{shape}: series columns {' '.join(cols or [])}")
+        c.check(cols == want, f"{name}: series columns {' '.join(cols or [])}")
         c.check(f"shape={shape} W={W:g} L={L:g}" in header[0] and "t0=0" in header[0],
-                f"{shape}: series header names the scene and t0")
+                f"{name}: series header names the scene and t0")
         c.check(rows and rows[0][0] == 0 and rows[0][1] == 0 and rows[0][2] == 0,
-                f"{shape}: first row is the opening (step 0, time 0, 0 counted)")
+                f"{name}: first row is the opening (step 0, time 0, 0 counted)")
         dt = float(header[0].split(" dt=")[1].split()[0])
         steps_ok = all(abs(r[1] - r[0] * dt) < 1e-9 for r in rows)
         spacing = {round(rows[i + 1][1] - rows[i][1], 9) for i in range(len(rows) - 1)}
         c.check(steps_ok and spacing == {0.1} and abs(rows[-1][1] - 4) < 1e-9,
-                f"{shape}: {len(rows)} rows, time = step*dt, every 0.1, last at t = "
+                f"{name}: {len(rows)} rows, time = step*dt, every 0.1, last at t = "
                 f"{rows[-1][1]:g}")
         counts = [r[2] for r in rows]
         c.check(all(b >= a for a, b in zip(counts, counts[1:])) and counts[-1] > 0,
-                f"{shape}: discharge started: {counts[-1]:g} grains out, count never decreases")
+                f"{name}: discharge started: {counts[-1]:g} grains out, count never decreases")
         check_profiles(c, d, shape, style)
         if style == "none":
-            c.check(all(r[4:8] == [0, 0, 0, 0] for r in rows), f"{shape}: obstacle columns 0")
+            c.check(all(r[4:8] == [0, 0, 0, 0] for r in rows), f"{name}: obstacle columns 0")
         else:
             touched = [r for r in rows if r[7] > 0 and (r[4] != 0 or r[5] != 0)]
-            c.check(bool(touched), f"{shape}: grains touch the obstacle and push it in "
+            c.check(bool(touched), f"{name}: grains touch the obstacle and push it in "
                     f"{len(touched)} of {len(rows)} rows (first: F = ({touched[0][4]:.4g}, "
                     f"{touched[0][5]:.4g}), {touched[0][7]:g} in contact)" if touched else
-                    f"{shape}: no grain ever touches the obstacle")
+                    f"{name}: no grain ever touches the obstacle")
     c.done()
 
 

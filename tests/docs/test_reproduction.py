@@ -92,6 +92,18 @@ def test_collect_merges(tmp):
     check(sum(l.startswith(new[0] + "\t") for l in tsv) == 1 and
           any(l.startswith(old[0] + "\tempty\t99\t1700\t200\t1\t77.5") for l in tsv),
           "scenes.tsv gets the new scene and the rerun scene's new status")
+    before = read(runs_csv)
+    r = subprocess.run(["bash", os.path.join(docs, "reproduction", "collect.sh"), "--csd", CSD,
+                        "--variant", "thick9", runs], capture_output=True, text=True)
+    variant = read(os.path.join(docs, "results", "runs-thick9.csv")).splitlines()
+    check(r.returncode == 0 and read(runs_csv) == before and variant[0] == header and
+          sorted(l.split(",")[0] for l in variant[1:]) == sorted([old[0], new[0]]) and
+          os.path.exists(os.path.join(docs, "results", "scenes-thick9.tsv")),
+          "--variant NAME writes runs-NAME.csv and scenes-NAME.tsv, runs.csv untouched")
+    r = subprocess.run(["bash", os.path.join(docs, "reproduction", "collect.sh"), "--csd", CSD,
+                        "--variant", "a/b", runs], capture_output=True, text=True)
+    check(r.returncode == 2 and "--variant needs a name" in r.stderr,
+          f"a variant name with a slash is refused ({r.stderr.strip()})")
     r = subprocess.run(["bash", os.path.join(docs, "reproduction", "collect.sh"), "--csd", CSD,
                         "--replace", runs], capture_output=True, text=True)
     check(r.returncode == 0 and len(read(runs_csv).splitlines()) == 3,
