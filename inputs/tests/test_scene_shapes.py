@@ -138,8 +138,10 @@ def main():
             ["v_noobs_fx", "v_noobs_fy", "v_noobs_tz", "v_noobs_nc"] if style == "none"
             else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"])
         c.check(cols == want, f"{name}: series columns {' '.join(cols or [])}")
-        c.check(f"shape={shape} W={W:g} L={L:g}" in header[0] and "t0=0" in header[0],
-                f"{name}: series header names the scene and t0")
+        thick = extra[extra.index("bar_thick") + 1] if "bar_thick" in extra else "1"
+        c.check(f"shape={shape} W={W:g} L={L:g}" in header[0] and "t0=0" in header[0] and
+                f" bar_thick={thick} " in header[0],
+                f"{name}: series header names the scene, its bar_thick ({thick}) and t0")
         c.check(rows and rows[0][0] == 0 and rows[0][1] == 0 and rows[0][2] == 0,
                 f"{name}: first row is the opening (step 0, time 0, 0 counted)")
         dt = float(header[0].split(" dt=")[1].split()[0])
