@@ -2,8 +2,8 @@
 """Test (a): every shape's scene builds, settles and starts to discharge, with the geometry
 W and L ask for, checked from the data LAMMPS wrote (not from the script).
 
-For each shape, and for bar8 at bar_thick 3: inputs/in.silo with 250 soft grains, W = 6,
-L = 3.2, tmax = 4 (two chunks). Checks, per case:
+For each shape, bar8 at bar_thick 3 and ellipse2 at ell_centres 1: inputs/in.silo with 250
+soft grains, W = 6, L = 3.2, tmax = 4 (two chunks). Checks, per case:
   - LAMMPS exits 0 and writes scene.done (status maxtime) and the settle line of the log
     with a kinetic energy per grain below ke_settle;
   - scene.frozen.txt (dump of the frozen grains at the opening, %.17g): the floor (type 2)
@@ -33,9 +33,11 @@ W, L, YEXIT, XEXIT = 6, 3.2, 0.0, 17.0
 TOL = 1e-9
 PROFILED = ("circle", "triangle", "none")  # the optional profile outputs on; off for the rest
 PROFILE_VARS = ["-var", "profiles", "12", "-var", "tprof", "2"]
-# every shape at its defaults, and a bar made thicker: name -> (shape, style, width, height, vars)
+# every shape at its defaults, a bar made thicker and an ellipse by its centres: name -> (shape, style, width, height, vars)
 CASES = {s: (s, *v, []) for s, v in SHAPES.items()}
 CASES["bar8_thick3"] = ("bar8", "bar", 8.0, 3.0, ["-var", "bar_thick", "3"])
+CASES["ellipse2_centres"] = ("ellipse2", "ellipse", 5.62, 4.62 * 3.146 + 1,
+                             ["-var", "ell_centres", "1"])
 
 
 def read_blocks(path):
@@ -138,10 +140,12 @@ def main():
             ["v_noobs_fx", "v_noobs_fy", "v_noobs_tz", "v_noobs_nc"] if style == "none"
             else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"])
         c.check(cols == want, f"{name}: series columns {' '.join(cols or [])}")
-        thick = extra[extra.index("bar_thick") + 1] if "bar_thick" in extra else "1"
+        given = {"bar_thick": "1", "ell_centres": "0"}
+        given.update(zip(extra[1::3], extra[2::3]))
+        fields = " ".join(f"{k}={v}" for k, v in given.items())
         c.check(f"shape={shape} W={W:g} L={L:g}" in header[0] and "t0=0" in header[0] and
-                f" bar_thick={thick} " in header[0],
-                f"{name}: series header names the scene, its bar_thick ({thick}) and t0")
+                f" {fields} " in header[0],
+                f"{name}: series header names the scene, {fields} and t0")
         c.check(rows and rows[0][0] == 0 and rows[0][1] == 0 and rows[0][2] == 0,
                 f"{name}: first row is the opening (step 0, time 0, 0 counted)")
         dt = float(header[0].split(" dt=")[1].split()[0])
