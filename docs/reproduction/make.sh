@@ -2,8 +2,8 @@
 # docs/reproduction.md and its figures from the committed results, without LAMMPS:
 #   bash docs/reproduction/make.sh [path/to/csd]
 # Reads docs/results/runs.csv (one row per scene of the grid, `csd table --format csv`),
-# docs/results/runs-{kn2e8,thick2,thick4}.csv (some scenes with one setting changed, optional;
-# see collect.sh) and docs/results/snapshots/*.png;
+# docs/results/runs-{kn2e8,thick2,thick4,ellcentres}.csv (some scenes with one setting changed,
+# optional; see collect.sh) and docs/results/snapshots/*.png;
 # writes docs/results/csd.csv (shape,csd,csd_err,runs,...), docs/results/csd.md, the figures in
 # docs/reproduction/figs/ and docs/reproduction.md from the prose in report.md.in.
 set -euo pipefail
@@ -116,17 +116,19 @@ variant() { # name, the variant's label, the defaults' label
       BEGIN {printf "| shape | %s | %s, the same scenes | %s, all runs |\n", new, old, old; print "|---|---|---|---|"}' \
     "$res/csd.csv" "$tmp/same.fit.csv" "$tmp/variant.fit.csv"
   printf '\nRun by run, |dF/dt| / (g Q_mass) and Q (grains per time unit; * = left out of the fits):\n\n'
-  awk -F, -v new="$new" -v old="$old" "${cols[@]}" "$ratio_fn"'
+  printf '| shape | W | L | C_SD, %s | Q, %s | C_SD, %s | Q, %s |\n' "$new" "$new" "$old" "$old"
+  echo "|---|---|---|---|---|---|---|"
+  awk -F, "${cols[@]}" "$ratio_fn"'
     FNR == 1 {next}
     {q = sprintf("%.2f ± %.2f", $cq, $cqe)}
     NR == FNR {same[$2, $cw, $cl + 0] = ratio(3) " | " q; next}
-    {printf "| %s | %g | %g | %s | %s | %s |\n", $2, $cw, $cl, ratio(3), q, same[$2, $cw, $cl + 0]}
-    BEGIN {printf "| shape | W | L | C_SD, %s | Q, %s | C_SD, %s | Q, %s |\n", new, new, old, old
-           print "|---|---|---|---|---|---|---|"}' "$tmp/same.csv" "$file"
+    {printf "| %s | %g | %g | %s | %s | %s |\n", $2, $cw, $cl, ratio(3), q, same[$2, $cw, $cl + 0]}' \
+    "$tmp/same.csv" "$file" | LC_ALL=C sort -t'|' -k2,2 -k3,3n -k4,4n
 }
 stiff=$(variant kn2e8 "kn = 2e8" "kn = 2e5")
 thick2=$(variant thick2 "2 d thick" "1 d thick")
 thick4=$(variant thick4 "4 d thick" "1 d thick")
+ellc=$(variant ellcentres "centres 4.62 d" "envelope 4.62 d")
 
 # C_SD of the bars against their width, from the series of csd plot's csd_vs_width.dat
 width="(fewer than two bar widths fitted)"
@@ -170,6 +172,7 @@ while IFS= read -r line; do
     @STIFF@) printf '%s\n' "$stiff" ;;
     @THICK2@) printf '%s\n' "$thick2" ;;
     @THICK4@) printf '%s\n' "$thick4" ;;
+    @ELLCENTRES@) printf '%s\n' "$ellc" ;;
     @WIDTH@) printf '%s\n' "$width" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;

@@ -33,7 +33,8 @@ W, L, YEXIT, XEXIT = 6, 3.2, 0.0, 17.0
 TOL = 1e-9
 PROFILED = ("circle", "triangle", "none")  # the optional profile outputs on; off for the rest
 PROFILE_VARS = ["-var", "profiles", "12", "-var", "tprof", "2"]
-# every shape at its defaults, a bar made thicker and an ellipse by its centres: name -> (shape, style, width, height, vars)
+# every shape at its defaults, a bar made thicker and an ellipse by its centres:
+# name -> (shape, style, width, height, vars)
 CASES = {s: (s, *v, []) for s, v in SHAPES.items()}
 CASES["bar8_thick3"] = ("bar8", "bar", 8.0, 3.0, ["-var", "bar_thick", "3"])
 CASES["ellipse2_centres"] = ("ellipse2", "ellipse", 5.62, 4.62 * 3.146 + 1,
