@@ -7,7 +7,8 @@
 # `inputs/sweep --analysis-only`. A VRUNS holds scenes run with other settings (`sweep --set`),
 # kept apart as variant NAME: kn2e8 (the paper's stiffness, --set kn=2e8), thick2 and thick4
 # (bars 2 and 4 d thick, --set bar_thick=2 or 4), ellcentres (ellipses measured between the
-# grain centres, --set ell_centres=1); make.sh compares each with the same scenes at the defaults. Writes docs/results/runs.csv, runs-NAME.csv and scenes*.tsv (status and wall
+# grain centres, --set ell_centres=1), seeds (other packings of grid scenes, --replicas, without
+# the grid's own seeds); make.sh compares each with the same scenes at the defaults. Writes docs/results/runs.csv, runs-NAME.csv and scenes*.tsv (status and wall
 # time of every finished scene), with run sources named by scene, not by path. The committed tables are merged into,
 # not overwritten: a scene found under RUNS replaces its row, the other rows stay, so a grid run
 # over several sessions (whose runs directories do not survive) accumulates. --replace starts

@@ -2,7 +2,7 @@
 # docs/reproduction.md and its figures from the committed results, without LAMMPS:
 #   bash docs/reproduction/make.sh [path/to/csd]
 # Reads docs/results/runs.csv (one row per scene of the grid, `csd table --format csv`),
-# docs/results/runs-{kn2e8,thick2,thick4,ellcentres}.csv (some scenes with one setting changed,
+# docs/results/runs-{kn2e8,thick2,thick4,ellcentres,seeds}.csv (some scenes with one setting changed,
 # optional; see collect.sh) and docs/results/snapshots/*.png;
 # writes docs/results/csd.csv (shape,csd,csd_err,runs,...), docs/results/csd.md, the figures in
 # docs/reproduction/figs/ and docs/reproduction.md from the prose in report.md.in.
@@ -129,6 +129,7 @@ stiff=$(variant kn2e8 "kn = 2e8" "kn = 2e5")
 thick2=$(variant thick2 "2 d thick" "1 d thick")
 thick4=$(variant thick4 "4 d thick" "1 d thick")
 ellc=$(variant ellcentres "centres 4.62 d" "envelope 4.62 d")
+seeds=$(variant seeds "other seeds" "the grid's seed")
 
 # C_SD of the bars against their width, from the series of csd plot's csd_vs_width.dat
 width="(fewer than two bar widths fitted)"
@@ -173,6 +174,7 @@ while IFS= read -r line; do
     @THICK2@) printf '%s\n' "$thick2" ;;
     @THICK4@) printf '%s\n' "$thick4" ;;
     @ELLCENTRES@) printf '%s\n' "$ellc" ;;
+    @SEEDS@) printf '%s\n' "$seeds" ;;
     @WIDTH@) printf '%s\n' "$width" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;
