@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Copy sweeps' results into docs/results/ (small text tables), so that make.sh can rebuild the
 # report without the runs:
-#   bash docs/reproduction/collect.sh [--csd PATH] [--replace] [--variant NAME VRUNS]... [RUNS ...]
+#   bash docs/reproduction/collect.sh [--csd PATH] [--replace] [--variant NAME VRUNS]... [RUNS]...
 # Each RUNS is an `inputs/sweep --runs` directory at the scene defaults (the paper's grid,
 # grid-extra.tsv's shapes, ...); its scenes' scene.run.csv are refreshed first by
 # `inputs/sweep --analysis-only`. A VRUNS holds scenes run with other settings (`sweep --set`),
 # kept apart as variant NAME: kn2e8 (the paper's stiffness, --set kn=2e8), thick2 and thick4
 # (bars 2 and 4 d thick, --set bar_thick=2 or 4), ellcentres (ellipses measured between the
 # grain centres, --set ell_centres=1), seeds (other packings of grid scenes, --replicas, without
-# the grid's own seeds); make.sh compares each with the same scenes at the defaults. Writes docs/results/runs.csv, runs-NAME.csv and scenes*.tsv (status and wall
-# time of every finished scene), with run sources named by scene, not by path. The committed tables are merged into,
+# the grid's own seeds); make.sh compares each with the same scenes at the defaults. Writes
+# docs/results/runs.csv, runs-NAME.csv and scenes*.tsv (status and wall time of every finished
+# scene), with run sources named by scene, not by path. The committed tables are merged into,
 # not overwritten: a scene found under RUNS replaces its row, the other rows stay, so a grid run
 # over several sessions (whose runs directories do not survive) accumulates. --replace starts
 # the tables afresh from RUNS alone.
@@ -31,7 +32,8 @@ while [[ $# -gt 0 && $1 == --* ]]; do
     *) echo "collect.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
-[[ $# -gt 0 || ${#variants[@]} -gt 0 ]] || { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
+[[ $# -gt 0 || ${#variants[@]} -gt 0 ]] ||
+  { echo "collect.sh: give at least one runs directory" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 

@@ -2,8 +2,8 @@
 # docs/reproduction.md and its figures from the committed results, without LAMMPS:
 #   bash docs/reproduction/make.sh [path/to/csd]
 # Reads docs/results/runs.csv (one row per scene of the grid, `csd table --format csv`),
-# docs/results/runs-{kn2e8,thick2,thick4,ellcentres,seeds}.csv (some scenes with one setting changed,
-# optional; see collect.sh) and docs/results/snapshots/*.png;
+# docs/results/runs-NAME.csv (some scenes with one setting changed, optional; the names in
+# `variants` below, from collect.sh --variant) and docs/results/snapshots/*.png;
 # writes docs/results/csd.csv (shape,csd,csd_err,runs,...), docs/results/csd.md, the figures in
 # docs/reproduction/figs/ and docs/reproduction.md from the prose in report.md.in.
 set -euo pipefail
@@ -125,11 +125,10 @@ variant() { # name, the variant's label, the defaults' label
     {printf "| %s | %g | %g | %s | %s | %s |\n", $2, $cw, $cl, ratio(3), q, same[$2, $cw, $cl + 0]}' \
     "$tmp/same.csv" "$file" | LC_ALL=C sort -t'|' -k2,2 -k3,3n -k4,4n
 }
-stiff=$(variant kn2e8 "kn = 2e8" "kn = 2e5")
-thick2=$(variant thick2 "2 d thick" "1 d thick")
-thick4=$(variant thick4 "4 d thick" "1 d thick")
-ellc=$(variant ellcentres "centres 4.62 d" "envelope 4.62 d")
-seeds=$(variant seeds "other seeds" "the grid's seed")
+# the variants the report shows (@VARIANT NAME@): the variant's label|the defaults' label
+declare -A variants=([kn2e8]="kn = 2e8|kn = 2e5" [thick2]="2 d thick|1 d thick"
+  [thick4]="4 d thick|1 d thick" [ellcentres]="centres 4.62 d|envelope 4.62 d"
+  [seeds]="other seeds|the grid's seed")
 
 # C_SD of the bars against their width, from the series of csd plot's csd_vs_width.dat
 width="(fewer than two bar widths fitted)"
@@ -170,11 +169,12 @@ while IFS= read -r line; do
     @RATIO@) printf '%s' "$ratio" ;;
     @WBAND@) printf '%s\n' "$wband" ;;
     @BEVERLOO@) sed 's|^|    |' "$tmp/beverloo.txt" ;;
-    @STIFF@) printf '%s\n' "$stiff" ;;
-    @THICK2@) printf '%s\n' "$thick2" ;;
-    @THICK4@) printf '%s\n' "$thick4" ;;
-    @ELLCENTRES@) printf '%s\n' "$ellc" ;;
-    @SEEDS@) printf '%s\n' "$seeds" ;;
+    @VARIANT\ *@)
+      v=${line#@VARIANT }; v=${v%@}
+      [[ -n ${variants[$v]:-} ]] ||
+        { echo "make.sh: report.md.in shows an unknown variant $v (add it to variants)" >&2
+          exit 2; }
+      variant "$v" "${variants[$v]%%|*}" "${variants[$v]#*|}" ;;
     @WIDTH@) printf '%s\n' "$width" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;

@@ -54,6 +54,16 @@ def test_report_regenerates(tmp):
         check(f"(reproduction/figs/{f})" in md, f"the report shows {f}")
 
 
+def test_unknown_variant_is_refused(tmp):
+    docs = copy_docs(tmp)
+    with open(os.path.join(docs, "reproduction", "report.md.in"), "a") as f:
+        f.write("\n@VARIANT nosuch@\n")
+    r = subprocess.run(["bash", os.path.join(docs, "reproduction", "make.sh"), CSD],
+                       capture_output=True, text=True)
+    check(r.returncode == 2 and "unknown variant nosuch" in r.stderr,
+          f"make.sh refuses a variant it has no labels for ({r.stderr.strip()[-200:]})")
+
+
 def test_collect_merges(tmp):
     docs = copy_docs(tmp)
     runs_csv = os.path.join(docs, "results", "runs.csv")
@@ -114,7 +124,7 @@ def main():
     if not CSD:
         print("no csd: set SILO_CSD")
         return 1
-    for t in (test_report_regenerates, test_collect_merges):
+    for t in (test_report_regenerates, test_unknown_variant_is_refused, test_collect_merges):
         with tempfile.TemporaryDirectory() as tmp:
             t(tmp)
     return 0
