@@ -35,10 +35,9 @@ PROFILED = ("circle", "triangle", "none")  # the optional profile outputs on; of
 PROFILE_VARS = ["-var", "profiles", "12", "-var", "tprof", "2"]
 # every shape at its defaults, a bar made thicker and an ellipse by its centres:
 # name -> (shape, style, width, height, vars)
-CASES = {s: (s, *v, []) for s, v in SHAPES.items()}
-CASES["bar8_thick3"] = ("bar8", "bar", 8.0, 3.0, ["-var", "bar_thick", "3"])
-CASES["ellipse2_centres"] = ("ellipse2", "ellipse", 5.62, 4.62 * 3.146 + 1,
-                             ["-var", "ell_centres", "1"])
+CASES = {s: (s, *v, {}) for s, v in SHAPES.items()}
+CASES["bar8_thick3"] = ("bar8", "bar", 8.0, 3.0, {"bar_thick": "3"})
+CASES["ellipse2_centres"] = ("ellipse2", "ellipse", 5.62, 4.62 * 3.146 + 1, {"ell_centres": "1"})
 
 
 def read_blocks(path):
@@ -91,7 +90,8 @@ def main():
         r = run([lmp, "-in", IN_SILO, "-log", "scene.boot.log", "-screen", "none",
                  "-var", "shape", shape, "-var", "W", str(W), "-var", "L", str(L),
                  "-var", "ngrains", "250", "-var", "tmax", "4", "-var", "seed", "7",
-                 "-var", "out", "scene"] + (PROFILE_VARS if shape in PROFILED else []) + extra,
+                 "-var", "out", "scene"] + (PROFILE_VARS if shape in PROFILED else []) +
+                [a for k, v in extra.items() for a in ("-var", k, v)],
                 cwd=d, timeout=300)
         if not c.check(r.returncode == 0 and os.path.exists(os.path.join(d, "scene.done")),
                        f"{name}: LAMMPS ran to the end (rc {r.returncode}, scene.done)"):
@@ -141,9 +141,8 @@ def main():
             ["v_noobs_fx", "v_noobs_fy", "v_noobs_tz", "v_noobs_nc"] if style == "none"
             else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"])
         c.check(cols == want, f"{name}: series columns {' '.join(cols or [])}")
-        given = {"bar_thick": "1", "ell_centres": "0"}
-        given.update(zip(extra[1::3], extra[2::3]))
-        fields = " ".join(f"{k}={v}" for k, v in given.items())
+        fields = " ".join(f"{k}={v}" for k, v in ({"bar_thick": "1", "ell_centres": "0"} |
+                                                   extra).items())
         c.check(f"shape={shape} W={W:g} L={L:g}" in header[0] and "t0=0" in header[0] and
                 f" {fields} " in header[0],
                 f"{name}: series header names the scene, {fields} and t0")
