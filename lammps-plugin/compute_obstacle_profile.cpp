@@ -28,6 +28,10 @@ namespace {
 enum { S, X, Y, FN, FT, FX, FY, NCONTACT, NGRAINS, NCOLS };
 // per-bin sums reduced over ranks, in this order
 enum { SUM_FN, SUM_FT, SUM_FX, SUM_FY, SUM_NCONTACT, NSUMS };
+// A grain within this fraction of a bin width of a bin edge lies on it (the 44 grains of an 8 d
+// circle in 11 bins: every fourth one, up to round-off) and goes to the bin above the edge
+// (growing s), so round-off never decides the bin.
+constexpr double EDGE_TOL = 1.0e-6;
 } // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -43,6 +47,21 @@ ComputeObstacleProfile::ComputeObstacleProfile(LAMMPS *lmp, int narg, char **arg
   fixid = arg[3];
   nbins = utils::inumeric(FLERR, arg[4], false, lmp);
   if (nbins < 1) error->all(FLERR, "compute obstacle/profile: nbins must be >= 1, got {}", nbins);
+  // more bins than grains would leave bins without a grain (and 1e8 bins would exhaust memory)
+  const int ifix = modify->find_fix(fixid);
+  if (ifix < 0)
+    error->all(FLERR, "compute obstacle/profile: no fix with ID '{}' (define the obstacle first)",
+               fixid);
+  auto *obstacle = dynamic_cast<FixObstacle *>(modify->fix[ifix]);
+  if (!obstacle)
+    error->all(FLERR, "compute obstacle/profile: fix {} is a fix {}, not a fix obstacle", fixid,
+               modify->fix[ifix]->style);
+  const double nstructure = obstacle->compute_vector(4); // its grain count
+  if (nbins > nstructure)
+    error->all(FLERR,
+               "compute obstacle/profile: nbins {} is more than the {} grains of fix {}; use at "
+               "most one bin per grain",
+               nbins, nstructure, fixid);
 
   array_flag = 1;
   size_array_rows = nbins;
@@ -96,8 +115,9 @@ void ComputeObstacleProfile::init() {
 // The bin of arc length s.
 
 int ComputeObstacleProfile::bin(double s) const {
-  if (fix->outline.closed()) return static_cast<int>(std::floor(s / width + 0.5)) % nbins;
-  const int b = static_cast<int>(std::floor(s / width));
+  if (fix->outline.closed())
+    return static_cast<int>(std::floor(s / width + 0.5 + EDGE_TOL)) % nbins;
+  const int b = static_cast<int>(std::floor(s / width + EDGE_TOL));
   return b < 0 ? 0 : (b >= nbins ? nbins - 1 : b);
 }
 

@@ -12,6 +12,7 @@
 #include "compute_silo_exit.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_obstacle.h"
 #include "group.h"
@@ -42,6 +43,8 @@ ComputeSiloExit::ComputeSiloExit(LAMMPS *lmp, int narg, char **arg)
   if (narg < 6)
     error->all(FLERR, "compute silo/exit: expected 'compute ID group-ID silo/exit xexit yexit W "
                       "keyword value ...'");
+  if (domain->dimension != 2)
+    error->all(FLERR, "compute silo/exit: requires dimension 2 (the exit is a line in the plane)");
   xexit = utils::numeric(FLERR, arg[3], false, lmp);
   yexit = utils::numeric(FLERR, arg[4], false, lmp);
   wexit = utils::numeric(FLERR, arg[5], false, lmp);

@@ -14,6 +14,7 @@ class FixFreezeSilo : public Fix {
  public:
   FixFreezeSilo(class LAMMPS *, int, char **);
   int setmask() override;
+  void init() override;
 };
 
 } // namespace LAMMPS_NS

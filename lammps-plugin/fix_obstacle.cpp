@@ -73,6 +73,10 @@ FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
     if (narg < 5) error->all(FLERR, "fix obstacle: polygon needs the vertex count N");
     const int nv = utils::inumeric(FLERR, arg[4], false, lmp);
     if (nv < 3) error->all(FLERR, "fix obstacle: polygon needs N >= 3 vertices, got {}", nv);
+    // compared with the arguments given before 1 + 2 N is formed, which could overflow
+    if (nv > (narg - 5) / 2)
+      error->all(FLERR, "fix obstacle: polygon {} needs 2 N = {} vertex coordinates, got {}", nv,
+                 2.0 * nv, narg - 5);
     nshape = 1 + 2 * nv;
   } else
     error->all(FLERR,
@@ -121,6 +125,10 @@ FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
     } else if (kw == "thickness") {
       if (shape != "bar") error->all(FLERR, "fix obstacle: keyword thickness is for shape bar");
       thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(thickness > 0.0))
+        error->all(FLERR,
+                   "fix obstacle: thickness must be positive (at least one diameter), got {}",
+                   arg[iarg + 1]);
     } else if (kw == "xexit") {
       if (shape != "floor") error->all(FLERR, "fix obstacle: keyword xexit is for shape floor");
       xexit = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -168,6 +176,14 @@ FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
 // Create the frozen group and its marker, then build the grains or adopt a restart's.
 
 void FixObstacle::post_constructor() {
+  for (int i = 0; i < modify->nfix; i++) {
+    const Fix *other = modify->fix[i];
+    if (other != this && other->igroup == igroup && utils::strmatch(other->style, "^obstacle$"))
+      error->all(FLERR,
+                 "fix obstacle {}: group {} already holds the grains of fix obstacle {}; give "
+                 "each obstacle a group of its own (group NAME empty)",
+                 id, group->names[igroup], other->id);
+  }
   ensure_frozen_group();
   if (group->count(igroup) > 0)
     adopt();
@@ -266,6 +282,7 @@ void FixObstacle::build() {
     atom->mask[n] |= groupbit | frozenbit;
     atom->radius[n] = r;
     atom->rmass[n] = mass;
+    modify->create_attribute(n); // per-atom fixes and variables defined earlier set theirs
   }
 
   bigint nblocal = atom->nlocal;
@@ -293,10 +310,27 @@ void FixObstacle::build() {
 // The group already has grains (after read_restart, or read from a data file): use them.
 
 void FixObstacle::adopt() {
+  // only grains of this fix's type, as many as its shape has: never a group of moving grains
+  int nother = 0, nother_all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && atom->type[i] != type) nother++;
+  MPI_Allreduce(&nother, &nother_all, 1, MPI_INT, MPI_SUM, world);
+  ngrains = group->count(igroup);
+  if (nother_all > 0)
+    error->all(
+        FLERR,
+        "fix obstacle {}: group {} holds {} atom(s) not of type {}; an obstacle is built into "
+        "an empty group (group {} empty) or adopts the grains of its restart",
+        id, group->names[igroup], nother_all, type, group->names[igroup]);
+  if (ngrains != static_cast<bigint>(gx.size()))
+    error->all(
+        FLERR,
+        "fix obstacle {}: group {} holds {} atom(s) but this {} has {} grains; an obstacle is "
+        "built into an empty group (group {} empty) or adopts the grains of its restart",
+        id, group->names[igroup], ngrains, shape, gx.size(), group->names[igroup]);
   const int frozenbit = group->bitmask[group->find(FROZEN_GROUP)];
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) atom->mask[i] |= frozenbit;
-  ngrains = group->count(igroup);
   if (comm->me == 0)
     utils::logmesg(lmp, "fix obstacle {}: group {} already holds {} grains; building none\n", id,
                    group->names[igroup], ngrains);

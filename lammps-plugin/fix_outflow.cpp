@@ -14,6 +14,7 @@
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "memory.h"
 #include "update.h"
@@ -53,6 +54,17 @@ FixOutflow::FixOutflow(LAMMPS *lmp, int narg, char **arg)
     } else
       error->all(FLERR, "fix outflow: unknown keyword '{}'", kw);
   }
+
+  const double ylo = domain->boxlo[1], yhi = domain->boxhi[1];
+  if (!(yexit > ylo && yexit < yhi))
+    error->all(FLERR, "fix outflow: exit plane yexit = {} is outside the box (y from {} to {})",
+               yexit, ylo, yhi);
+  if (delete_flag && !(yexit - ddelete > ylo))
+    error->all(
+        FLERR,
+        "fix outflow: the deletion plane yexit - dy = {} is not above the box bottom y = {}; "
+        "grains would leave the box before they are deleted (lower dy or extend the box)",
+        yexit - ddelete, ylo);
 
   vector_flag = 1;
   size_vector = 3;

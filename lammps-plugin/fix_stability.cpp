@@ -68,6 +68,12 @@ FixStability::FixStability(LAMMPS *lmp, int narg, char **arg)
   int iarg = 3;
   while (iarg < narg) {
     const std::string kw = arg[iarg];
+    // the keyword first, so a misspelt one is named rather than its value reported as bad
+    if (kw != "every" && kw != "v" && kw != "overlap" && kw != "vmax" && kw != "warn" &&
+        kw != "stop")
+      error->all(FLERR,
+                 "fix stability: unknown keyword '{}' (use every, v, overlap, vmax, warn or stop)",
+                 kw);
     if (iarg + 1 >= narg) error->all(FLERR, "fix stability: keyword {} needs a value", kw);
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (kw == "every") {
@@ -85,11 +91,10 @@ FixStability::FixStability(LAMMPS *lmp, int narg, char **arg)
     } else if (kw == "warn") {
       if (!(value > 1.0)) error->all(FLERR, "fix stability: warn (steps per contact) must be > 1");
       warn_divisor = value;
-    } else if (kw == "stop") {
+    } else { // stop
       if (!(value > 1.0)) error->all(FLERR, "fix stability: stop (steps per contact) must be > 1");
       fail_divisor = value;
-    } else
-      error->all(FLERR, "fix stability: unknown keyword '{}'", kw);
+    }
     iarg += 2;
   }
   if (fail_divisor > warn_divisor)
@@ -251,7 +256,9 @@ void FixStability::check(bool setup_step) {
   double **x = atom->x, **v = atom->v;
   double *radius = atom->radius;
   int *mask = atom->mask;
-  double local[2] = {0.0, 0.0}; // overlap / diameter, speed
+  // overlap / diameter, speed, and 1 if a position or velocity is not finite (std::max would
+  // drop a NaN: it compares false)
+  double local[3] = {0.0, 0.0, 0.0};
   NeighList *list = force->pair->list;
   if (list) {
     for (int ii = 0; ii < list->inum; ii++) {
@@ -268,15 +275,17 @@ void FixStability::check(bool setup_step) {
       }
     }
   }
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit)
-      local[1] =
-          std::max(local[1], std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]));
-  double global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (!std::isfinite(speed) || !std::isfinite(x[i][0] + x[i][1] + x[i][2])) local[2] = 1.0;
+    local[1] = std::max(local[1], speed);
+  }
+  double global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
   overlap_seen = global[0];
   speed_seen = global[1];
-  if (!std::isfinite(overlap_seen) || !std::isfinite(speed_seen))
+  if (global[2] > 0.0)
     error->all(FLERR,
                "fix stability: a position or velocity is NaN or infinite at step {}: the run has "
                "blown up; reduce the time step (dt/t_c = {:.3g})",

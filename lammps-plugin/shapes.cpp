@@ -19,15 +19,19 @@ constexpr double TINY = 1.0e-12;
 // Sub-steps per quadrant when an ellipse's arc length is tabulated; the arc length is then
 // known to ~1e-7 relative, far below any spacing a user would notice.
 constexpr int ARC_STEPS = 4096;
+// Closest outline spacing allowed, in diameters: a hundred grains per diameter already overlap
+// almost completely; closer ones would only exhaust memory (and overflow the grain counts).
+constexpr double MIN_SPACING = 0.01;
 
 /* ---------------------------------------------------------------------- */
 // Reject sizes and options that cannot make a structure of grains.
 
 void check_options(const Options &opt) {
   if (!(opt.diameter > 0.0)) throw GeometryError("diameter must be positive");
-  if (!(opt.spacing > 0.0) || opt.spacing > opt.diameter * (1.0 + TINY))
-    throw GeometryError("spacing must be positive and at most one grain diameter, so that no "
-                        "grain can pass between two outline grains");
+  if (!(opt.spacing >= MIN_SPACING * opt.diameter) || opt.spacing > opt.diameter * (1.0 + TINY))
+    throw GeometryError("spacing must be between 0.01 and 1 grain diameter (at most one, so that "
+                        "no grain can pass between two outline grains), got " +
+                        std::to_string(opt.spacing));
 }
 
 void check_size(const char *what, double size, double diameter) {

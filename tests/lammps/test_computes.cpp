@@ -367,6 +367,9 @@ TEST(Errors, BadComputeArgumentsNameTheProblem) {
                                              "group-ID obstacle/profile OBSTACLE-FIX-ID nbins'"},
       {"compute p all obstacle/profile obs 0",
        "compute obstacle/profile: nbins must be >= 1, got 0"},
+      {"compute p all obstacle/profile obs 45",
+       "compute obstacle/profile: nbins 45 is more than the 44 grains of fix obs; use at most one "
+       "bin per grain"},
       {"compute p all obstacle/profile nope 4\nrun 0",
        "compute obstacle/profile: no fix with ID 'nope'"},
       {"compute p all obstacle/profile out 4\nrun 0",
@@ -388,4 +391,30 @@ TEST(Errors, BadComputeArgumentsNameTheProblem) {
         << b.lines << ":\n"
         << r.output.substr(r.output.size() > 600 ? r.output.size() - 600 : 0);
   }
+}
+
+// The 44 grains of the 8 d circle and the 42 of the 8 d triangle lie on bin edges for every
+// divisor with an even number of grains per bin: each bin must still hold the same count.
+TEST(ObstacleProfile, BinsHoldEqualGrainCountsWhenTheCountDividesTheGrains) {
+  for (const auto &c : std::vector<std::pair<std::string, std::vector<int>>>{
+           {"circle 17 6 8", {11, 22, 44, 4, 2}}, {"triangle 17 6 8", {7, 21, 42, 6, 3}}}) {
+    for (int nbins : c.second) {
+      Lammps l;
+      l.cmd(silo_header());
+      l.cmd("group obs empty\nfix obs obs obstacle " + c.first + " type 2");
+      const double ngrains = l.fix_vector("obs", 4);
+      l.cmd("compute prof all obstacle/profile obs " + std::to_string(nbins) + "\nrun 0");
+      const auto p = compute_array(l, "prof");
+      for (int b = 0; b < nbins; b++)
+        EXPECT_EQ(p[b][NG], ngrains / nbins) << c.first << ", " << nbins << " bins: bin " << b;
+    }
+  }
+}
+
+TEST(Errors, SiloExitIsRefusedInThreeDimensions) {
+  const Result r = run_lmp_silo("units lj\natom_style sphere\nregion b block 0 10 0 10 0 10\n"
+                                "create_box 1 b\ncompute e all silo/exit 5 1 2\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: compute silo/exit: requires dimension 2"), std::string::npos)
+      << r.output;
 }

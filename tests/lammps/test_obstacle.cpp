@@ -113,3 +113,19 @@ TEST(FixObstacle, GrainsArePlacedAndFrozenWhereTheShapeSays) {
     ylo_after = std::min(ylo_after, atom->x[i][1] - atom->radius[i]);
   EXPECT_EQ(ylo_after, ylo);
 }
+
+// Grains created by fix obstacle get the per-atom values of fixes defined before it, as grains
+// created by create_atoms do: fix outflow marks them "never counted" (-1).
+TEST(FixObstacle, CreatedGrainsGetThePerAtomValuesOfEarlierFixes) {
+  Lammps l;
+  l.cmd(silo_header());
+  l.cmd("fix out all outflow 0\ngroup obs empty\nfix obs obs obstacle circle 17 5 8 type 2");
+  const std::vector<double> counted = l.fix_peratom_by_tag("out");
+  int nobstacle = 0;
+  for (size_t tag = 1; tag < counted.size(); tag++)
+    if (!std::isnan(counted[tag])) {
+      EXPECT_EQ(counted[tag], -1.0) << "grain " << tag;
+      nobstacle++;
+    }
+  EXPECT_EQ(nobstacle, 44);
+}

@@ -201,3 +201,26 @@ TEST(Guard, AGrainFasterThanVmaxStopsTheRun) {
   EXPECT_NE(r.output.find("ERROR: fix stability: largest grain speed"), std::string::npos)
       << r.output;
 }
+
+TEST(Guard, ANanVelocityStopsTheRunAtSetup) {
+  // inf - inf is NaN: a NaN speed must not vanish in the largest-speed reduction
+  const Result r = run_lmp_silo(guarded_pile(0.5, "variable nan atom 1e308*10-1e308*10\n"
+                                                  "set atom 100 vx v_nan\n"
+                                                  "fix stab flow stability") +
+                                "run 100\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: a position or velocity is NaN or infinite at "
+                          "step 0"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Guard, AnUnknownKeywordIsNamed) {
+  const Result r =
+      run_lmp_silo(guarded_pile(0.5, "fix stab flow stability colour red") + "run 0\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: unknown keyword 'colour' (use every, v, overlap, "
+                          "vmax, warn or stop)"),
+            std::string::npos)
+      << r.output;
+}
