@@ -4,6 +4,7 @@ find_package(ZLIB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
 
 # The contact formulas alone (GSL only): also linked into the LAMMPS plugin's stability guard.
 add_library(csd_contact STATIC src/stability.cpp src/errors.cpp)
@@ -25,13 +26,14 @@ add_library(csd STATIC
   src/plot.cpp
   src/convergence.cpp
   src/profile.cpp
-  src/beverloo.cpp)
+  src/beverloo.cpp
+  src/avalanche.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen)
 silo_warnings(csd)
 
-add_executable(csd_cli cli/main.cpp)
+add_executable(csd_cli cli/main.cpp cli/avalanches.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
-target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11)
+target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
 silo_warnings(csd_cli)

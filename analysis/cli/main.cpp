@@ -1,5 +1,7 @@
 // csd: from LAMMPS output (fix ave/time series, dump custom, log.lammps) to Q, dF/dt and C_SD.
 // A thin layer over the csd library: option parsing, reading, printing.
+#include "avalanches.h"
+
 #include "csd/avetime.h"
 #include "csd/beverloo.h"
 #include "csd/convergence.h"
@@ -666,8 +668,12 @@ int main(int argc, char **argv) {
     c->add_flag("--no-gnuplot", prof_nognu, "write data and scripts only");
   }
 
+  csdcli::AvalancheOptions aval_opt;
+  auto *aval = csdcli::add_avalanches(app, aval_opt);
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (*aval) return csdcli::cmd_avalanches(aval_opt);
     if (*run)
       return cmd_run(run_args, run_json, run_csv, run_md, run_si, run_plot, run_nognu, run_out);
     if (*prof || *ex) {

@@ -283,4 +283,66 @@ std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
   return gnuplot_figure(stem, b.str(), "800,600", opt);
 }
 
+std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scenes,
+                                         const std::string &stem, const PlotOptions &opt) {
+  if (scenes.empty()) throw AnalysisError("No avalanche scene to plot.");
+  std::vector<std::string> files;
+  const std::string sdat = stem + "_survival.dat";
+  std::ostringstream b;
+  {
+    auto o = open_out(join(opt.outdir, sdat));
+    o << "# s P(S >= s), one block per scene\n";
+    for (const auto &sc : scenes) {
+      o << "# " << sc.shape << " W = " << sc.W << " L = " << sc.L << "\n";
+      for (const auto &[size, p] : sc.stats.survival)
+        o << size << " " << p << "\n";
+      o << "\n\n";
+    }
+  }
+  b << "set grid\nset logscale y\nset key outside right\nset xlabel 'avalanche size s (grains)'\n"
+    << "set ylabel 'P(S >= s)'\nplot ";
+  for (std::size_t k = 0; k < scenes.size(); k++)
+    b << (k ? ", " : "") << "'" << sdat << "' index " << k << " u 1:2 w steps lw 2 t '"
+      << scenes[k].shape << ", W " << scenes[k].W << ", L " << scenes[k].L << "'";
+  for (auto &f : gnuplot_figure(stem + "_survival", b.str(), "900,600", opt))
+    files.push_back(f);
+
+  // <s> against L, one series per (shape, W) with an obstacle; the no-obstacle <s> as a line
+  std::map<std::pair<std::string, double>, std::vector<const AvalancheScene *>> by;
+  std::map<double, const AvalancheScene *> none;
+  for (const auto &sc : scenes) {
+    if (sc.shape == "none")
+      none[sc.W] = &sc;
+    else
+      by[{sc.shape, sc.W}].push_back(&sc);
+  }
+  if (by.empty()) return files;
+  const std::string ldat = stem + "_vs_L.dat";
+  std::ostringstream c;
+  {
+    auto o = open_out(join(opt.outdir, ldat));
+    o << "# L <s> <s>_err, one block per shape and W\n";
+    for (const auto &[key, v] : by) {
+      o << "# " << key.first << " W = " << key.second << "\n";
+      for (const auto *sc : v)
+        o << sc->L << " " << sc->stats.mean << " " << sc->stats.mean_err << "\n";
+      o << "\n\n";
+    }
+  }
+  c << "set grid\nset key outside right\nset xlabel 'L (d)'\nset ylabel '<s> (grains)'\nplot ";
+  std::size_t idx = 0;
+  for (const auto &[key, v] : by) {
+    c << (idx ? ", " : "") << "'" << ldat << "' index " << idx << " u 1:2:3 w yerrorlines pt "
+      << idx + 5 << " lc " << idx + 1 << " t '" << key.first << ", W = " << key.second << "'";
+    const auto n = none.find(key.second);
+    if (n != none.end())
+      c << ", " << n->second->stats.mean << " dt 3 lc " << idx + 1
+        << " t 'no obstacle, W = " << key.second << "'";
+    ++idx;
+  }
+  for (auto &f : gnuplot_figure(stem + "_vs_L", c.str(), "900,600", opt))
+    files.push_back(f);
+  return files;
+}
+
 } // namespace csd

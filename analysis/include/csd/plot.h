@@ -3,6 +3,7 @@
 // without rerunning the analysis.
 #pragma once
 
+#include "csd/avalanche.h"
 #include "csd/beverloo.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
@@ -48,5 +49,10 @@ std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
 // Relative errors of Q and dF/dt against analysed span (the .dat also holds the wall time).
 std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
                                           const std::string &stem, const PlotOptions &opt);
+
+// Avalanche sizes: the survival function P(S >= s) of each scene on a log scale (stem_survival),
+// and <s> against L for each shape and W with the no-obstacle value as a line (stem_vs_L).
+std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scenes,
+                                         const std::string &stem, const PlotOptions &opt);
 
 } // namespace csd

@@ -1,0 +1,95 @@
+// csd avalanches: the avalanche-size statistics of clog-and-unclog runs.
+#include "avalanches.h"
+
+#include "csd/avalanche.h"
+#include "csd/plot.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+namespace csdcli {
+
+namespace {
+
+nlohmann::json stats_json(const csd::AvalancheStats &s) {
+  return {
+      {"n", s.n},           {"mean", s.mean},     {"mean_err", s.mean_err},     {"sd", s.sd},
+      {"rho1", s.rho1},     {"J", s.J},           {"J_err", s.J_err},           {"smin", s.smin},
+      {"n_tail", s.n_tail}, {"J_tail", s.J_tail}, {"J_tail_err", s.J_tail_err}, {"ks", s.ks}};
+}
+
+std::string stats_row(const csd::AvalancheStats &s) {
+  return fmt::format("{} | {:.4g} +- {:.2g} | {:.3g} | {:.4g} +- {:.2g} | {} | {} | {:.4g} +- "
+                     "{:.2g} | {:.3f}",
+                     s.n, s.mean, s.mean_err, s.rho1, s.J, s.J_err, s.smin, s.n_tail, s.J_tail,
+                     s.J_tail_err, s.ks);
+}
+
+} // namespace
+
+CLI::App *add_avalanches(CLI::App &app, AvalancheOptions &opt) {
+  auto *c = app.add_subcommand(
+      "avalanches",
+      "Avalanche sizes of clog-and-unclog runs (in.silo -var protocol avalanche, "
+      "<out>.avalanches.txt): mean size <s> with its error, clogging probability per grain "
+      "J = 1/(<s>+1), geometric (exponential) fit of the tail, survival figure and <s> against L");
+  c->add_option("files", opt.files, "avalanches files")->required()->check(CLI::ExistingFile);
+  c->add_flag("--keep-first", opt.keep_first,
+              "also use avalanche 0 (it starts from the filled silo, not from an unclog)");
+  c->add_option("--smin", opt.smin, "first size of the tail fit, grains (default: the median)")
+      ->check(CLI::Range(0L, 1000000000L));
+  c->add_flag("--json", opt.json, "JSON output");
+  c->add_option("--plot", opt.plot, "write the figures into this directory");
+  c->add_flag("--no-gnuplot", opt.no_gnuplot, "write data and scripts only");
+  return c;
+}
+
+int cmd_avalanches(const AvalancheOptions &opt) {
+  std::vector<csd::AvalancheFile> files;
+  for (const auto &f : opt.files)
+    files.push_back(csd::read_avalanches(f));
+  const auto scenes = csd::avalanche_scenes(files, opt.keep_first, opt.smin);
+  if (opt.json) {
+    nlohmann::json j{{"files", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
+    for (const auto &f : files) {
+      auto row =
+          stats_json(csd::avalanche_stats(csd::avalanche_sizes(f, opt.keep_first), opt.smin));
+      row.update({{"file", f.path}, {"shape", f.shape}, {"W", f.W}, {"L", f.L}, {"seed", f.seed}});
+      j["files"].push_back(row);
+    }
+    for (const auto &s : scenes) {
+      auto row = stats_json(s.stats);
+      row.update({{"shape", s.shape}, {"W", s.W}, {"L", s.L}, {"files", s.files}});
+      j["scenes"].push_back(row);
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    const std::string head = "| n | <s> | rho1 | J | smin | n_tail | J_tail | KS |";
+    auto rule = [](int columns) {
+      std::string r = "|";
+      for (int k = 0; k < columns; k++)
+        r += "---|";
+      return r + "\n";
+    };
+    std::cout << "| file | shape | W | L | seed " << head << "\n" << rule(13);
+    for (const auto &f : files)
+      std::cout << fmt::format(
+          "| {} | {} | {:g} | {:g} | {} | {} |\n", f.path, f.shape, f.W, f.L, f.seed,
+          stats_row(csd::avalanche_stats(csd::avalanche_sizes(f, opt.keep_first), opt.smin)));
+    std::cout << "\n| shape | W | L | files " << head << "\n" << rule(12);
+    for (const auto &s : scenes)
+      std::cout << fmt::format("| {} | {:g} | {:g} | {} | {} |\n", s.shape, s.W, s.L, s.files,
+                               stats_row(s.stats));
+  }
+  if (!opt.plot.empty()) {
+    csd::PlotOptions po;
+    po.outdir = opt.plot, po.run = !opt.no_gnuplot;
+    for (const auto &f : csd::plot_avalanches(scenes, "avalanches", po))
+      std::cerr << f << "\n";
+  }
+  return 0;
+}
+
+} // namespace csdcli

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Test: the clog-and-unclog protocol of in.silo (-var protocol avalanche).
+
+  1. A closed exit (W = 0) can never discharge: every avalanche has size 0 and the run stops
+     with status "jammed" after max_zero (3) of them in a row.
+  2. A silo that clogs (circle, W = 3, L = 3, 200 grains, tclog 3): run to navalanche = 5 without
+     interruption, and again stopped at t = 20 (tstop) and resumed: the avalanches file is
+     byte-identical (numbering and sizes continue exactly), the sizes add up to the grains
+     counted, every avalanche after the first starts at a kick, and `csd avalanches` reads it.
+Runtime: about 2 min on one core.
+"""
+
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from common import IN_SILO, Checks, find_lmp, read_kv, run, workdir  # noqa: E402
+
+CLOG = ["-var", "shape", "circle", "-var", "W", "3", "-var", "L", "3", "-var", "ngrains", "200",
+        "-var", "hpour", "15", "-var", "tclog", "3", "-var", "tchunk", "1", "-var", "tmax", "200",
+        "-var", "protocol", "avalanche", "-var", "navalanche", "5"]
+
+
+def lmp(exe, cwd, *args):
+    return run([exe, "-nocite", "-screen", "none", "-in", IN_SILO, "-var", "out", "scene", *args],
+               cwd)
+
+
+def rows(path):
+    return [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
+
+
+def main():
+    c = Checks("test_scene_avalanches")
+    exe = find_lmp()
+
+    closed = workdir("aval-closed-")
+    c.cleanup.append(closed)
+    r = lmp(exe, closed, "-var", "shape", "circle", "-var", "W", "0", "-var", "L", "3", "-var",
+            "ngrains", "100", "-var", "hpour", "15", "-var", "tclog", "2", "-var", "tchunk", "1",
+            "-var", "protocol", "avalanche", "-var", "max_zero", "3")
+    done = read_kv(os.path.join(closed, "scene.done"))
+    sizes = [a[3] for a in rows(os.path.join(closed, "scene.avalanches.txt"))]
+    c.check(r.returncode == 0 and done.get("status") == "jammed" and sizes == ["0", "0", "0"],
+            f"closed exit: status {done.get('status')}, avalanche sizes {sizes}")
+
+    whole = workdir("aval-whole-")
+    parts = workdir("aval-parts-")
+    c.cleanup += [whole, parts]
+    r1 = lmp(exe, whole, *CLOG)
+    r2 = lmp(exe, parts, *CLOG, "-var", "tstop", "20")
+    restarts = sorted(int(f.split(".")[2]) for f in os.listdir(parts)
+                      if f.startswith("scene.restart.") and f.count(".") == 2)
+    first = rows(os.path.join(parts, "scene.avalanches.txt"))
+    r3 = lmp(exe, parts, "-var", "resume", f"scene.restart.{restarts[-1]}") if restarts else r2
+    c.check(r1.returncode == 0 and r2.returncode == 0 and r3.returncode == 0 and restarts,
+            f"uninterrupted, stopped at t = 20 after {len(first)} avalanches, resumed "
+            f"(rc {r1.returncode} {r2.returncode} {r3.returncode})")
+    a = open(os.path.join(whole, "scene.avalanches.txt"), "rb").read()
+    b = open(os.path.join(parts, "scene.avalanches.txt"), "rb").read()
+    c.check(a == b and 0 < len(first) < 5,
+            "the resumed sequence is byte-identical to the uninterrupted one")
+    av = rows(os.path.join(whole, "scene.avalanches.txt"))
+    done = read_kv(os.path.join(whole, "scene.done"))
+    c.check(done.get("status") == "avalanches" and [x[0] for x in av] == ["0", "1", "2", "3", "4"],
+            f"five avalanches numbered 0-4, status {done.get('status')}")
+    c.check(sum(int(x[3]) for x in av) == int(done.get("counted", -1)),
+            f"their sizes add up to the grains counted ({done.get('counted')})")
+    ends = [float(x[2]) for x in av]
+    starts = [float(x[1]) for x in av]
+    c.check(all(s >= e for s, e in zip(starts[1:], ends[:-1])),
+            f"each avalanche starts after the previous one ended: {list(zip(starts, ends))}")
+
+    csd = os.environ.get("SILO_CSD")
+    if csd:
+        out = run([csd, "avalanches", "--json", "scene.avalanches.txt"], whole)
+        try:
+            j = json.loads(out.stdout)["scenes"][0]
+            ok = j["n"] == 4 and abs(j["mean"] - sum(int(x[3]) for x in av[1:]) / 4) < 1e-12
+        except (ValueError, KeyError, IndexError):
+            ok = False
+        c.check(out.returncode == 0 and ok, f"csd avalanches: <s> of avalanches 1-4 ({out.stderr})")
+    c.done()
+
+
+if __name__ == "__main__":
+    main()

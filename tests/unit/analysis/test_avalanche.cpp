@@ -1,0 +1,103 @@
+// Avalanche statistics against exact values and against geometric sizes of a known clogging
+// probability, and the avalanches file reader's refusals.
+#include "csd/avalanche.h"
+#include "csd/errors.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+namespace {
+
+std::string write(const std::string &name, const std::string &text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char *HEADER = "# SiloCSD avalanches shape=circle W=4 L=5.5 seed=3 ngrains=500 kick=1 "
+                     "kick_h=3 reinsert=1 tclog=10 (times ...)\n"
+                     "# index t_start t_end size pile_height\n";
+
+} // namespace
+
+TEST(Avalanche, StatisticsOfAKnownSetAreExact) {
+  const auto st = csd::avalanche_stats({0, 2, 2, 4}, 2);
+  EXPECT_DOUBLE_EQ(st.mean, 2.0);
+  EXPECT_DOUBLE_EQ(st.sd, std::sqrt(8.0 / 3.0));
+  EXPECT_DOUBLE_EQ(st.mean_err, std::sqrt(8.0 / 3.0) / 2.0);
+  EXPECT_DOUBLE_EQ(st.J, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(st.J_err, st.mean_err / 9.0);
+  // tail s >= 2: excesses 0, 0, 2, mean 2/3: J_tail = 1/(2/3 + 1) = 0.6
+  EXPECT_EQ(st.n_tail, 3u);
+  EXPECT_DOUBLE_EQ(st.J_tail, 0.6);
+  ASSERT_EQ(st.survival.size(), 3u);
+  EXPECT_EQ(st.survival[1].first, 2);
+  EXPECT_DOUBLE_EQ(st.survival[1].second, 0.75);
+  // KS: the fitted CDF 1 - 0.4^(s-1) reaches 0.84 at s = 3, where the empirical one is still 2/3
+  EXPECT_NEAR(st.ks, 0.84 - 2.0 / 3.0, 1e-12);
+}
+
+// Sizes drawn from P(s) = J (1-J)^s: the quoted error of <s> covers the true mean
+// (1-J)/J in about 68 % of 400 sets (binomial sd 2.3 %: 63-73 % is 2.2 sd), the tail fit
+// recovers J (the geometric law is memoryless), and the KS distance stays small.
+TEST(Avalanche, GeometricSizesGiveTheirMeanWithinTheQuotedError) {
+  const double J = 0.02, truth = (1 - J) / J;
+  std::mt19937_64 rng(12345);
+  std::geometric_distribution<long> draw(J);
+  int covered = 0, tail_covered = 0;
+  const int sets = 400;
+  for (int k = 0; k < sets; k++) {
+    std::vector<long> s(60);
+    for (auto &x : s)
+      x = draw(rng);
+    const auto st = csd::avalanche_stats(s);
+    if (std::abs(st.mean - truth) < st.mean_err) covered++;
+    if (std::abs(st.J_tail - J) < st.J_tail_err) tail_covered++;
+    EXPECT_LT(st.ks, 0.4);
+  }
+  EXPECT_GT(covered, 0.63 * sets);
+  EXPECT_LT(covered, 0.73 * sets);
+  EXPECT_GT(tail_covered, 0.60 * sets); // 30 sizes a tail: the Fisher error is less exact
+  EXPECT_LT(tail_covered, 0.76 * sets);
+}
+
+TEST(Avalanche, ReaderTakesTheSceneAndDropsAvalancheZero) {
+  const auto f = csd::read_avalanches(
+      write("aval_ok.txt", std::string(HEADER) + "0 0 30 200 40\n1 31 40 12 38\n2 45 45 0 38\n"));
+  EXPECT_EQ(f.shape, "circle");
+  EXPECT_DOUBLE_EQ(f.W, 4.0);
+  EXPECT_DOUBLE_EQ(f.L, 5.5);
+  EXPECT_EQ(f.seed, 3);
+  ASSERT_EQ(f.avalanches.size(), 3u);
+  EXPECT_EQ(csd::avalanche_sizes(f), (std::vector<long>{12, 0}));
+  EXPECT_EQ(csd::avalanche_sizes(f, true), (std::vector<long>{200, 12, 0}));
+}
+
+TEST(Avalanche, ReaderRefusesBadFilesWithTheLine) {
+  const struct {
+    const char *name, *text, *message;
+  } bad[] = {
+      {"aval_noheader.txt", "0 0 30 200 40\n", "before the '# SiloCSD avalanches' header"},
+      {"aval_order.txt", "0 0 30 200 40\n2 31 40 12 38\n", "avalanche index 2 out of order"},
+      {"aval_negative.txt", "0 0 30 -4 40\n", "a negative avalanche size"},
+      {"aval_columns.txt", "0 0 30 200\n", "expected five columns"},
+      {"aval_time.txt", "0 30 20 200 40\n", "t_end must be a finite time not before t_start"},
+  };
+  for (const auto &b : bad) {
+    const bool needs_header = std::string(b.name) != "aval_noheader.txt";
+    const std::string path = write(b.name, (needs_header ? HEADER : "") + std::string(b.text));
+    try {
+      csd::read_avalanches(path);
+      ADD_FAILURE() << b.name << " was accepted";
+    } catch (const csd::ParseError &e) {
+      EXPECT_NE(std::string(e.what()).find(b.message), std::string::npos) << e.what();
+      EXPECT_EQ(e.line(), needs_header ? (std::string(b.name) == "aval_order.txt" ? 4u : 3u) : 1u)
+          << b.name;
+    }
+  }
+  EXPECT_THROW(csd::avalanche_stats({5}), csd::AnalysisError);
+}
