@@ -17,8 +17,10 @@
 #   python3 inputs/sweep --list | cut -f3 | sort | uniq -c
 #
 # Soft grains (kn = 2e5, the default) take minutes per scene; kn = 2e8 about 16x more
-# (docs/scenes.md). A task that hits its time limit is sent SIGTERM 120 s before the end
-# (--signal), stops LAMMPS, and requeues itself; the next start resumes the scene.
+# (docs/scenes.md). A task near its time limit is sent SIGUSR1 120 s before the end (--signal),
+# stops LAMMPS and requeues itself; the next start resumes the scene. scancel (SIGTERM) stops
+# LAMMPS too but leaves the task cancelled: resubmit it (sbatch --array=K) to resume the scene.
+# Tested on a one-node cluster: inputs/tests/test_slurm.py.
 #
 #SBATCH --job-name=silocsd
 #SBATCH --ntasks=1
@@ -27,7 +29,7 @@
 #SBATCH --time=04:00:00
 #SBATCH --output=runs/slurm/%x-%A_%a.out
 #SBATCH --open-mode=append
-#SBATCH --signal=B:TERM@120
+#SBATCH --signal=B:USR1@120
 #SBATCH --requeue
 
 set -u
@@ -47,14 +49,20 @@ export OMP_NUM_THREADS=1
 python3 inputs/sweep $SELECT $SET --task "$TASK" --runs "$RUNS" --mode serial \
     --ranks "$RANKS" --mpirun "${SILO_MPIRUN:-srun}" --no-analysis --progress-every 300 &
 pid=$!
-# shellcheck disable=SC2317  # invoked by the trap
-requeue() {
+# shellcheck disable=SC2317  # invoked by the traps
+stop() {
   kill -TERM "$pid" 2>/dev/null   # the runner stops LAMMPS and records the invocation
   wait "$pid"
+}
+# shellcheck disable=SC2317
+requeue() {
+  stop
   scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
   exit 0
 }
-trap requeue TERM
+# the time limit's warning requeues; scancel's SIGTERM must not (a requeue would undo the cancel)
+trap requeue USR1
+trap 'stop; exit 143' TERM
 wait "$pid"
 rc=$?
 # rc 0: scene done; 1: failed (scene.failed says why) or unfinished
