@@ -55,7 +55,7 @@ FixOutflow::FixOutflow(LAMMPS *lmp, int narg, char **arg)
   }
 
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   global_freq = 1;
   extvector = 0; // totals: never normalised by the atom count
   peratom_flag = 1;
@@ -153,11 +153,25 @@ void FixOutflow::reduce() {
   reduced_step = update->ntimestep;
 }
 
+/* ---------------------------------------------------------------------- */
+// Grains of the group counted but still in the box (collective): they are not part of what is
+// left in the silo, though a count of the group includes them until they are deleted.
+
+double FixOutflow::counted_present() {
+  int *mask = atom->mask;
+  bigint n = 0, nall = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && stepcounted[i] >= 0.0) n++;
+  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return static_cast<double>(nall);
+}
+
 /* ----------------------------------------------------------------------
-   [0] grains counted, [1] their mass, [2] grains deleted
+   [0] grains counted, [1] their mass, [2] grains deleted, [3] grains counted, not yet deleted
 ------------------------------------------------------------------------- */
 
 double FixOutflow::compute_vector(int n) {
+  if (n == 3) return counted_present();
   if (reduced_step != update->ntimestep) reduce();
   return total[n];
 }

@@ -53,6 +53,7 @@ class FixOutflow : public Fix {
   bigint reduced_step; // step of the last reduction
 
   void reduce();
+  double counted_present();
 };
 
 } // namespace LAMMPS_NS

@@ -1,7 +1,7 @@
 // compute obstacle/profile and compute silo/exit: grains at rest on a known bin of a bar, of a
 // circle's top and side and of an inclined edge, grains at known positions across the exit, the
-// bins' sum against the obstacle fix's force in a flowing scene, 1 against 2 MPI ranks, and bad
-// arguments.
+// bins' sum against the obstacle fix's force in a flowing scene, and bad arguments (1 to 4 MPI
+// ranks: test_mpi.cpp).
 #include "silo_test.h"
 
 #include "compute.h"
@@ -14,8 +14,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 using namespace silotest;
 
@@ -284,77 +282,6 @@ TEST(SiloExit, GrainsAtKnownPositionsGiveExactPackingAndVelocity) {
   EXPECT_NEAR(v[0], 4.0 * 2.0 * q / 36.0, 1e-15); // four whole grains in the default 6 x 6 box
   EXPECT_NEAR(v[1], 13.0 + std::sqrt(0.16), 1e-14);
   EXPECT_EQ(v[2], 2.0);
-}
-
-namespace {
-
-// A short flowing silo with both computes written by fix ave/time (mode vector) into dir.
-std::string flowing_silo(const std::string &dir) {
-  return silo_header() +
-         "group floor empty\ngroup obs empty\n"
-         "fix floor floor obstacle floor 0 6 type 2\n"
-         "fix obs obs obstacle circle 17 6 8 type 2\n"
-         "lattice sq 0.8\n"
-         "region below block 1 33 1 5.5 -0.5 0.5 units box\n"
-         "region above block 1 33 14.6 30 -0.5 0.5 units box\n"
-         "create_atoms 1 region below\ncreate_atoms 1 region above\n"
-         "group flow subtract all silo_frozen\n"
-         "fix nve flow nve/sphere\n"
-         "fix grav flow gravity 1.0 vector 0 -1 0\n"
-         "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane "
-         "0 34\n"
-         "fix 2d all enforce2d\n"
-         "timestep 2e-4\n"
-         "compute prof all obstacle/profile obs 8\n"
-         "compute ex flow silo/exit 17 0 6 bins 6 band 1 loading obs 8\n"
-         "fix p all ave/time 2000 1 2000 c_prof[*] mode vector format %.15g file " +
-         dir +
-         "/prof.txt\n"
-         "fix e all ave/time 2000 1 2000 c_ex[*] mode vector format %.15g file " +
-         dir +
-         "/exit.txt\n"
-         "fix v all ave/time 2000 1 2000 c_ex[*] format %.15g file " +
-         dir +
-         "/surface.txt\n"
-         "run 8000\n";
-}
-
-// Every number of a fix ave/time file, comment lines left out.
-std::vector<double> numbers(const std::string &path) {
-  std::ifstream in(path);
-  std::vector<double> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    double x;
-    while (ls >> x)
-      out.push_back(x);
-  }
-  return out;
-}
-
-} // namespace
-
-TEST(Mpi, OneAndTwoRanksGiveTheSameProfilesAndExitState) {
-  std::string dirs[2];
-  for (int n = 1; n <= 2; n++) {
-    const std::string keep = write_temp("keep", "");
-    dirs[n - 1] = keep.substr(0, keep.rfind('/'));
-    const Result r = run_lmp_silo(flowing_silo(dirs[n - 1]), n);
-    ASSERT_EQ(r.status, 0) << r.output;
-  }
-  for (const char *file : {"/prof.txt", "/exit.txt", "/surface.txt"}) {
-    const auto a = numbers(dirs[0] + file), b = numbers(dirs[1] + file);
-    ASSERT_GE(a.size(), 10u) << file;
-    ASSERT_EQ(a.size(), b.size()) << file;
-    double load = 0.0;
-    for (size_t k = 0; k < a.size(); k++) {
-      EXPECT_NEAR(a[k], b[k], 1e-9 * (1.0 + std::fabs(a[k]))) << file << " value " << k;
-      load = std::max(load, std::fabs(a[k]));
-    }
-    EXPECT_GT(load, 1.0) << file << ": all values small, the test would not test them";
-  }
 }
 
 TEST(Errors, BadComputeArgumentsNameTheProblem) {

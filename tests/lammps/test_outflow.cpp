@@ -80,3 +80,21 @@ TEST(FixOutflow, XrangeCountsOnlyCrossingsInsideIt) {
   l.cmd("run " + std::to_string(crossing_step(HEIGHTS.back()) + 10));
   EXPECT_EQ(l.fix_vector("out", 0), 0.0);
 }
+
+TEST(FixOutflow, CountedNotDeletedAreTheCountedGrainsStillInTheBox) {
+  Lammps l;
+  drop_scene(l, "delete 1.0");
+  // grains fall straight down, so the counted ones still in the box are those below y = 0
+  l.cmd("region below block INF INF INF 0 INF INF");
+  l.cmd("neigh_modify every 1 delay 0 check no"); // delete as soon as below the depth
+  int seen = 0; // checks with counted grains between the exit plane and the deletion depth
+  for (long step = 100; step <= crossing_step(HEIGHTS.back()) + 500; step += 100) {
+    l.cmd("run " + std::to_string(step) + " upto");
+    const double below = l.variable("count(flow,below)");
+    EXPECT_EQ(l.fix_vector("out", 3), below) << "step " << step;
+    EXPECT_EQ(l.fix_vector("out", 3), l.fix_vector("out", 0) - l.fix_vector("out", 2));
+    seen += below > 0.0;
+  }
+  EXPECT_GT(seen, 3) << "never a counted grain in the box: the test would not test element 4";
+  EXPECT_EQ(l.fix_vector("out", 3), 0.0); // all deleted by the end
+}

@@ -1,6 +1,6 @@
 // Runs of lmp_silo as child processes: bad input ends LAMMPS with a message naming the problem;
-// 1 and 2 MPI ranks give the same count and force; a restart continues the count and force
-// series; siloplugin.so loads into a LAMMPS built with the PLUGIN package.
+// a restart continues the count and force series (1 to 4 MPI ranks: test_mpi.cpp); siloplugin.so
+// loads into a LAMMPS built with the PLUGIN package.
 #include "silo_test.h"
 
 #include <gtest/gtest.h>
@@ -111,26 +111,6 @@ TEST(Errors, EveryBadArgumentNamesTheProblem) {
     EXPECT_NE(r.output.find(std::string("ERROR: ") + bad.message), std::string::npos)
         << bad.what << ":\n"
         << r.output.substr(r.output.size() > 600 ? r.output.size() - 600 : 0);
-  }
-}
-
-TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce) {
-  const std::string scene = flowing_scene("run 10000\n");
-  const Result one = run_lmp_silo(scene, 1);
-  const Result two = run_lmp_silo(scene, 2);
-  ASSERT_EQ(one.status, 0) << one.output;
-  ASSERT_EQ(two.status, 0) << two.output;
-  const auto a = thermo_rows(one.output), b = thermo_rows(two.output);
-  ASSERT_EQ(a.size(), 11u);
-  ASSERT_EQ(b.size(), a.size());
-  EXPECT_GT(a.back()[1], 0.0) << "no grain left: the test would not test counting";
-  EXPECT_LT(a.back()[4], 0.0) << "the obstacle carries no load: the test would not test force";
-  for (size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k][1], b[k][1]) << "count at step " << a[k][0];
-    EXPECT_EQ(a[k][2], b[k][2]) << "mass at step " << a[k][0];
-    for (int c = 3; c <= 5; ++c) // summation order differs between rank counts
-      EXPECT_NEAR(a[k][c], b[k][c], 1e-9 * (1.0 + std::fabs(a[k][c]))) << "step " << a[k][0];
-    EXPECT_EQ(a[k][6], b[k][6]) << "contacts at step " << a[k][0];
   }
 }
 
