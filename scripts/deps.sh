@@ -6,7 +6,8 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config git ca-certificates dpkg-dev
   lammps liblammps-dev libopenmpi-dev openmpi-bin
   libeigen3-dev libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev
-  nlohmann-json3-dev zlib1g-dev gnuplot-nox python3)
+  nlohmann-json3-dev zlib1g-dev gnuplot-nox python3
+  slurmctld slurmd slurm-client munge)   # the one-node cluster of inputs/tests/test_slurm.py
 [[ ${1:-} == bench ]] && pkgs+=(python3-numpy linux-perf valgrind)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -19,5 +19,6 @@ if [[ ${1:-} != --no-sanitize ]]; then
   export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   bash "$top/scripts/build.sh" "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DSILO_SANITIZE=ON \
     -DSILO_BUILD_BENCHMARKS=OFF -DSILO_PLUGIN_LMP=
-  ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs"
+  # the Slurm cluster test checks daemons and scripts, no C++ of ours: once, in the first pass
+  ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE slurm
 fi

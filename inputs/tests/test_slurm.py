@@ -1,20 +1,22 @@
 #!/usr/bin/env python3
-"""Test (f): inputs/slurm.sbatch on a real one-node Slurm cluster started on this machine.
+"""Test (e): inputs/slurm.sbatch on a real one-node Slurm cluster started on this machine.
 
 The test starts munged, slurmctld and slurmd (Debian's; scripts/deps.sh installs them) in the
 foreground of their own processes with configuration, key, state, spool and logs in a temporary
-directory (localhost only, free ports, no systemd, root or not), and stops them at the end,
-whatever happens (also on SIGTERM, e.g. a ctest timeout). Then: a 3-scene grid of tiny scenes
-(120 soft grains) submitted with `sbatch --array=1-3 inputs/slurm.sbatch`; task 2 cancelled
-with scancel once it has written a restart file, resubmitted with `sbatch --array=2`, and the
-sweep resumes it from that restart; `inputs/sweep --analysis-only` as a job that depends on both
-(`--dependency=afterany`) builds the tables with csd. Checks: the cluster comes up (node idle);
-tasks 1 and 3 complete (exit 0) with scene.done; task 2 was cancelled mid-discharge (no
-scene.done, a restart file, the runner recorded the invocation as stopped), its resubmission
-resumed from the restart step (ledger) and completed, with a continuous series (one row per
-output step, counts never decreasing); every task wrote its output file; csd's runs table has
-the three scenes and csd.md exists. Exit 77 (skipped) only when the Slurm or munge binaries are
-missing or cannot run at all. Runtime: about 2-3 min on two cores.
+directory (localhost only, free ports, no systemd), and stops them and every process they
+started at the end, whatever happens (also on SIGTERM, e.g. a ctest timeout). Then: a 3-scene
+grid (bar6, bar8, none at W = 10; 400 soft grains to t = 46) submitted with
+`sbatch --array=1-3 inputs/slurm.sbatch`; task 2 cancelled with scancel once it has written a
+restart file and resubmitted with `sbatch --array=2`; task 3 sent the time limit's warning
+(SIGUSR1 to the batch shell, as --signal=B:USR1@120 does), on which it requeues itself;
+`inputs/sweep --analysis-only` as a job with --dependency=afterany on both builds the tables
+with csd. Checks: the cluster comes up (node idle); the cancelled task stays CANCELLED (not
+requeued) and the runner books it unfinished (not failed), lock released; the warned task is
+requeued (Restarts=1); both resume from their restart step and finish with one continuous series
+(one row per output step, counts never decreasing); every task completes with exit 0, with its
+Slurm output file; the tables job completes with runs.csv (3 scenes), csd.md and csd.json.
+Exit 77 (skipped) only when the Slurm or munge binaries are missing or cannot run at all.
+Runtime: about 45 s on two cores.
 """
 
 import os
