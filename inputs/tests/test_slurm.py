@@ -80,9 +80,9 @@ class Cluster:
         return os.path.join(self.root, *p)
 
     def daemon(self, name, cmd):
-        log = open(self.path("log", name + ".out"), "w")
-        self.procs.append((name, subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
-                                                  env=self.env, start_new_session=True)))
+        with open(self.path("log", name + ".out"), "w") as log:
+            self.procs.append((name, subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT,
+                                                      env=self.env, start_new_session=True)))
 
     def start(self):
         for d in ("etc", "munge", "state", "spool", "log"):
@@ -150,13 +150,29 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
     def queue_empty(self):
         return self.query(["squeue", "-h", "-o", "%i"]) == ""
 
+    def strays(self):
+        """Processes the cluster started outside its daemons (slurmstepd, jobs): they carry
+        SLURM_CONF=<this conf> in their environment; no other process does."""
+        mark = f"SLURM_CONF={self.conf}".encode()
+        out = []
+        for e in os.listdir("/proc"):
+            if e.isdigit() and int(e) != os.getpid():
+                try:
+                    if mark in open(f"/proc/{e}/environ", "rb").read().split(b"\0"):
+                        out.append(int(e))
+                except OSError:
+                    pass
+        return out
+
     def stop(self):
+        """Cancel the jobs, stop the daemons; returns (daemon exit codes, strays killed)."""
         if not self.procs:
-            return
+            return {}, []
         if any(n == "slurmctld" and p.poll() is None for n, p in self.procs):
             subprocess.run(["scancel", "--user", str(os.getuid())], env=self.env,
                            capture_output=True)
             wait_until(self.queue_empty, 30)
+        codes = {}
         for name, p in reversed(self.procs):  # slurmd, slurmctld, munged
             if p.poll() is None:
                 p.terminate()
@@ -165,17 +181,15 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
                 except subprocess.TimeoutExpired:
                     p.kill()
                     p.wait()
+            codes[name] = p.returncode
         self.procs = []
-        # what the cluster started outside its daemons' sessions (slurmstepd, jobs) carries
-        # SLURM_CONF=<our conf>: end those processes too, and nothing else
-        mark = f"SLURM_CONF={self.conf}".encode()
-        for e in os.listdir("/proc"):
-            if e.isdigit() and int(e) != os.getpid():
-                try:
-                    if mark in open(f"/proc/{e}/environ", "rb").read().split(b"\0"):
-                        os.kill(int(e), signal.SIGKILL)
-                except OSError:
-                    pass
+        killed = self.strays()
+        for pid in killed:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+        return codes, killed
 
 
 def sbatch(cl, args, cwd, env):
@@ -227,8 +241,12 @@ def main():
             c.done()
         run_grid(c, cl, root, lmp, csd)
     finally:
-        cl.stop()
-    c.check(not cl.procs, "munged, slurmctld, slurmd and the jobs' processes stopped")
+        codes, killed = cl.stop()
+    # a daemon that was still running when asked to stop exits on SIGTERM (-15 or 0)
+    c.check(len(codes) == 3 and all(v in (0, -signal.SIGTERM) for v in codes.values())
+            and not killed and wait_until(lambda: not cl.strays(), 10, 0.2) is not None,
+            f"munged, slurmctld and slurmd stopped ({codes}); no job process left behind "
+            f"({len(killed)} had to be killed)")
     c.done()
 
 

@@ -14,11 +14,10 @@ using namespace silotest;
 
 namespace {
 
-// A circle over a 6 d exit: grains below it drain at once, grains above load it at once, so
-// every output is non-zero within the first time unit. Three fix ave/time files in dir:
-// series (step, count, mass, deleted, counted not deleted, Fx, Fy, torque, contacts, obstacle
-// grains), the
-// obstacle's load profile and the exit's profile.
+// A circle over a 6 d exit, grains thrown down at 4 d per time unit: those below it drain and
+// are deleted 1 d under the exit, those above load it, all within 1500 steps. Three fix ave/time
+// files in dir: series (step, count, mass, deleted, counted not deleted, Fx, Fy, torque,
+// contacts, obstacle grains), the obstacle's load profile and the exit's profile.
 std::string scene(const std::string &grid, const std::string &dir) {
   return "processors " + grid + "\n" + silo_header() +
          "group floor empty\ngroup obs empty\n"
@@ -29,20 +28,21 @@ std::string scene(const std::string &grid, const std::string &dir) {
          "region above block 1 33 14.6 26 -0.5 0.5 units box\n"
          "create_atoms 1 region below\ncreate_atoms 1 region above\n"
          "group flow subtract all silo_frozen\n"
+         "velocity flow set 0 -4 0\n"
          "fix nve flow nve/sphere\n"
          "fix grav flow gravity 1.0 vector 0 -1 0\n"
          "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
          "fix 2d all enforce2d\n"
-         "fix out flow outflow 0 delete 2\n"
+         "fix out flow outflow 0 delete 1\n"
          "timestep 2e-4\n"
          "compute prof all obstacle/profile obs 8\n"
          "compute ex flow silo/exit 17 0 6 bins 6 band 1 loading obs 8\n"
-         "fix s all ave/time 1000 1 1000 f_out[*] f_obs[*] format \" %.15g\" file " +
+         "fix s all ave/time 500 1 500 f_out[*] f_obs[*] format \" %.15g\" file " +
          dir + "/series.txt\n" +
-         "fix p all ave/time 2000 1 2000 c_prof[*] mode vector format \" %.15g\" file " + dir +
+         "fix p all ave/time 1000 1 1000 c_prof[*] mode vector format \" %.15g\" file " + dir +
          "/prof.txt\n" +
-         "fix e all ave/time 2000 1 2000 c_ex[*] mode vector format \" %.15g\" file " + dir +
-         "/exit.txt\n" + "run 8000\n";
+         "fix e all ave/time 1000 1 1000 c_ex[*] mode vector format \" %.15g\" file " + dir +
+         "/exit.txt\n" + "run 4000\n";
 }
 
 // The rows of a fix ave/time file, comment lines and block headers (fewer columns) left out.
@@ -118,8 +118,8 @@ TEST(Mpi, OneToFourRanksInBothDirectionsGiveTheOneRankResults) {
           bool counted = c == 0;
           for (size_t k : o.counted)
             counted = counted || k == c;
-          // forces may be summed in another order on each grid: round-off, which dense flow
-          // amplifies (measured: equal to all 15 digits here; a lost contact would be O(1))
+          // forces may be summed in another order on each grid: round-off, which the flow
+          // amplifies (measured: at most 9e-16 relative here; a lost contact would be O(1))
           if (counted)
             EXPECT_EQ(a[r][c], b[r][c]) << grid << " " << o.file << " row " << r << " col " << c;
           else
