@@ -9,9 +9,12 @@ target_include_directories(silo_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_warnings(silo_shapes)
 
 add_library(silo_styles OBJECT fix_obstacle.cpp fix_outflow.cpp fix_freeze_silo.cpp fix_stability.cpp
-                               compute_obstacle_profile.cpp compute_silo_exit.cpp siloplugin.cpp)
+                               compute_obstacle_profile.cpp compute_silo_exit.cpp
+                               pair_gran_hertz_history_2d.cpp siloplugin.cpp)
 target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_lammps_headers(silo_styles)
+# the 2d pair style derives from the GRANULAR package's gran/hertz/history
+target_include_directories(silo_styles SYSTEM PUBLIC ${LAMMPS_SOURCE_DIR}/GRANULAR)
 target_link_libraries(silo_styles PUBLIC silo_shapes csd_contact)
 silo_warnings(silo_styles)
 

@@ -5,6 +5,7 @@
 
 #include "siloplugin.h"
 
+#include "force.h"
 #include "lammps.h"
 #include "lammpsplugin.h"
 #include "modify.h"
@@ -16,6 +17,7 @@
 #include "fix_obstacle.h"
 #include "fix_outflow.h"
 #include "fix_stability.h"
+#include "pair_gran_hertz_history_2d.h"
 
 using namespace LAMMPS_NS;
 
@@ -25,9 +27,18 @@ template <class Base, class T> Base *creator(LAMMPS *lmp, int narg, char **arg) 
   return new T(lmp, narg, arg);
 }
 
+template <class T> Pair *pair_creator(LAMMPS *lmp) {
+  return new T(lmp);
+}
+
 template <class Base> struct Entry {
   const char *name, *info;
   Base *(*creator)(LAMMPS *, int, char **);
+};
+
+struct PairEntry {
+  const char *name, *info;
+  Pair *(*creator)(LAMMPS *);
 };
 
 const Entry<Fix> FIXES[] = {
@@ -46,21 +57,34 @@ const Entry<Compute> COMPUTES[] = {
      &creator<Compute, ComputeSiloExit>},
 };
 
+const PairEntry PAIRS[] = {
+    {"gran/hertz/history/2d", "gran/hertz/history with a contact kernel for dimension 2",
+     &pair_creator<PairGranHertzHistory2d>},
+};
+
 /* ---------------------------------------------------------------------- */
-// Hand each style of one table to LAMMPS's plugin registry.
+// The plugin registry's description of one style, without its creator.
+
+lammpsplugin_t describe(const char *style, const char *name, const char *info, void *handle) {
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = style;
+  plugin.name = name;
+  plugin.info = info;
+  plugin.author = "SiloCSD developers";
+  plugin.handle = handle;
+  return plugin;
+}
+
+/* ---------------------------------------------------------------------- */
+// Hand each style of one table of fixes or computes to LAMMPS's plugin registry.
 
 template <class Base, size_t N>
 void register_table(const Entry<Base> (&table)[N], const char *style, void *lmp, void *handle,
                     lammpsplugin_regfunc register_plugin) {
   for (const auto &e : table) {
-    lammpsplugin_t plugin;
-    plugin.version = LAMMPS_VERSION;
-    plugin.style = style;
-    plugin.name = e.name;
-    plugin.info = e.info;
-    plugin.author = "SiloCSD developers";
+    lammpsplugin_t plugin = describe(style, e.name, e.info, handle);
     plugin.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(e.creator);
-    plugin.handle = handle;
     (*register_plugin)(&plugin, lmp);
   }
 }
@@ -68,13 +92,16 @@ void register_table(const Entry<Base> (&table)[N], const char *style, void *lmp,
 } // namespace
 
 /* ---------------------------------------------------------------------- */
-// lmp_silo: insert the creators into the maps that `fix` looks styles up in.
+// lmp_silo: insert the creators into the maps that `fix`, `compute` and `pair_style` look
+// styles up in.
 
 void silo_register_styles(LAMMPS *lmp) {
   for (const auto &e : FIXES)
     (*lmp->modify->fix_map)[e.name] = e.creator;
   for (const auto &e : COMPUTES)
     (*lmp->modify->compute_map)[e.name] = e.creator;
+  for (const auto &e : PAIRS)
+    (*lmp->force->pair_map)[e.name] = e.creator;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -84,4 +111,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
   register_table(FIXES, "fix", lmp, handle, register_plugin);
   register_table(COMPUTES, "compute", lmp, handle, register_plugin);
+  for (const auto &e : PAIRS) {
+    lammpsplugin_t plugin = describe("pair", e.name, e.info, handle);
+    plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(e.creator);
+    (*register_plugin)(&plugin, lmp);
+  }
 }

@@ -14,7 +14,8 @@ target_compile_definitions(silo_testlib PUBLIC
   SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 silo_warnings(silo_testlib)
 
-foreach(t test_obstacle test_outflow test_processes test_stability test_extremes test_computes)
+foreach(t test_obstacle test_outflow test_processes test_stability test_extremes test_computes
+          test_pair2d)
   add_executable(${t} ${t}.cpp)
   silo_lammps_headers(${t})
   target_link_libraries(${t} PRIVATE silo_testlib)

@@ -69,15 +69,22 @@ std::vector<double> Lammps::fix_peratom_by_tag(const std::string &fix) {
   return out;
 }
 
-std::string silo_pair() {
-  return "pair_style gran/hertz/history 2e5 NULL 158 NULL 0.36 1\n"
+std::string silo_pair(const std::string &pair) {
+  return "pair_style " + pair +
+         " 2e5 NULL 158 NULL 0.36 1\n"
          "pair_coeff * *\n"
          "neighbor 0.2 bin\n"
          "neigh_modify delay 0 every 1 check yes\n"
          "comm_modify vel yes\n";
 }
 
-std::string silo_header(double xhi, double ylo, double yhi) {
+std::string style_name(const std::string &pair) {
+  std::string name = pair;
+  std::replace(name.begin(), name.end(), '/', '_');
+  return name;
+}
+
+std::string silo_header(double xhi, double ylo, double yhi, const std::string &pair) {
   char box[200];
   std::snprintf(box, sizeof(box), "region box block 0 %g %g %g -0.5 0.5\n", xhi, ylo, yhi);
   return std::string("units lj\n"
@@ -85,7 +92,7 @@ std::string silo_header(double xhi, double ylo, double yhi) {
                      "atom_style sphere\n"
                      "atom_modify map hash\n"
                      "boundary f f p\n") +
-         box + "create_box 2 box\n" + silo_pair();
+         box + "create_box 2 box\n" + silo_pair(pair);
 }
 
 Result run(const std::string &command) {

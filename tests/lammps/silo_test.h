@@ -3,6 +3,8 @@
 #ifndef SILO_TEST_H
 #define SILO_TEST_H
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -30,10 +32,26 @@ class Lammps {
   LAMMPS_NS::LAMMPS *lmp;
 };
 
+// The Hertz pair styles the scene tests run with: LAMMPS's own and the plugin's 2d kernel.
+constexpr const char *STOCK_PAIR = "gran/hertz/history";
+constexpr const char *PAIR_2D = "gran/hertz/history/2d";
+constexpr const char *PAIR_STYLES[] = {STOCK_PAIR, PAIR_2D};
+
 // The common start of a 2d silo: box, sphere atoms, soft Hertz grains, neighbour settings.
-std::string silo_header(double xhi = 34.0, double ylo = -20.0, double yhi = 40.0);
+std::string silo_header(double xhi = 34.0, double ylo = -20.0, double yhi = 40.0,
+                        const std::string &pair = STOCK_PAIR);
 // The pair style and neighbour settings of silo_header(), which a restart does not keep.
-std::string silo_pair();
+std::string silo_pair(const std::string &pair = STOCK_PAIR);
+// A test name part for a pair style ("gran_hertz_history_2d").
+std::string style_name(const std::string &pair);
+// A test suite run once per pair style of PAIR_STYLES (GetParam() is the style); instantiate
+// with SILO_FOR_EACH_PAIR(Suite).
+class PairStyleTest : public ::testing::TestWithParam<const char *> {};
+#define SILO_FOR_EACH_PAIR(suite)                                                                  \
+  INSTANTIATE_TEST_SUITE_P(Pair, suite, ::testing::ValuesIn(silotest::PAIR_STYLES),                \
+                           [](const ::testing::TestParamInfo<const char *> &p) {                   \
+                             return silotest::style_name(p.param);                                 \
+                           })
 
 struct Result {
   int status;

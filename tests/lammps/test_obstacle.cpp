@@ -14,8 +14,8 @@ using namespace silotest;
 namespace {
 
 // One bar (11 grains, y = [5, 6], centres at y = 5.5) and grains set on top of it at rest.
-void bar_scene(Lammps &l, const std::string &grains) {
-  l.cmd(silo_header());
+void bar_scene(Lammps &l, const std::string &grains, const std::string &pair = STOCK_PAIR) {
+  l.cmd(silo_header(34.0, -20.0, 40.0, pair));
   l.cmd("group bar empty");
   l.cmd("fix bar bar obstacle bar 17 5 6 type 2");
   l.cmd(grains);
@@ -32,11 +32,13 @@ double hertz_overlap(double F) {
   return std::pow(F / (2e5 * std::sqrt(0.25)), 2.0 / 3.0);
 }
 
+class RestingGrain : public PairStyleTest {};
+
 } // namespace
 
-TEST(FixObstacle, GrainAtRestOnBarCarriesItsWeight) {
+TEST_P(RestingGrain, OnBarCarriesItsWeight) {
   Lammps l;
-  bar_scene(l, "create_atoms 1 single 17 6.5 0");
+  bar_scene(l, "create_atoms 1 single 17 6.5 0", GetParam());
   l.cmd("run 200000"); // 20 time units: the bounce decays to ~1e-8 of the weight
   const double W = GRAIN_MASS * 1.0;
   EXPECT_NEAR(l.fix_vector("bar", 1), -W, 1e-6 * W);
@@ -51,6 +53,8 @@ TEST(FixObstacle, GrainAtRestOnBarCarriesItsWeight) {
     if (l.lmp->atom->type[i] == 1) y = x[i][1];
   EXPECT_NEAR((6.5 - y) / hertz_overlap(W), 1.0, 1e-4);
 }
+
+SILO_FOR_EACH_PAIR(RestingGrain);
 
 TEST(FixObstacle, OffCentreGrainGivesTorqueOfWeightTimesArm) {
   Lammps l;

@@ -25,8 +25,8 @@ long crossing_step(double y0) {
 
 // A floor with a 6 d exit at y = 0 and grains at rest in a column above the exit's centre,
 // 2 d apart or more: they fall with the same velocity, so they never touch.
-void drop_scene(Lammps &l, const std::string &outflow_args) {
-  l.cmd(silo_header(34.0, -40.0, 20.0));
+void drop_scene(Lammps &l, const std::string &outflow_args, const std::string &pair = STOCK_PAIR) {
+  l.cmd(silo_header(34.0, -40.0, 20.0, pair));
   l.cmd("group floor empty");
   l.cmd("fix floor floor obstacle floor 0 6 type 2");
   for (double y : HEIGHTS)
@@ -37,11 +37,13 @@ void drop_scene(Lammps &l, const std::string &outflow_args) {
   l.cmd("timestep " + std::to_string(DT));
 }
 
+class FreeFall : public PairStyleTest {};
+
 } // namespace
 
-TEST(FixOutflow, FreeFallCountsEveryGrainAtItsCrossingStep) {
+TEST_P(FreeFall, CountsEveryGrainAtItsCrossingStep) {
   Lammps l;
-  drop_scene(l, "");
+  drop_scene(l, "", GetParam());
   l.cmd("run " + std::to_string(crossing_step(HEIGHTS.back()) + 10));
   EXPECT_EQ(l.fix_vector("out", 0), 5.0);
   EXPECT_DOUBLE_EQ(l.fix_vector("out", 1), 5.0 * GRAIN_MASS);
@@ -52,6 +54,8 @@ TEST(FixOutflow, FreeFallCountsEveryGrainAtItsCrossingStep) {
   for (int tag = 1; tag <= 28; ++tag)
     EXPECT_EQ(step[tag], -1.0); // floor: not in the group
 }
+
+SILO_FOR_EACH_PAIR(FreeFall);
 
 TEST(FixOutflow, DeleteRemovesGrainsButKeepsTheCount) {
   Lammps l;

@@ -68,8 +68,8 @@ const char *MOTION =
     "thermo_modify format float %.15g\n"
     "thermo 1000\n";
 
-std::string flowing_scene(const std::string &tail) {
-  return silo_header() + "group floor empty\ngroup obs empty\n" + OBSTACLES +
+std::string flowing_scene(const std::string &tail, const std::string &pair = STOCK_PAIR) {
+  return silo_header(34.0, -20.0, 40.0, pair) + "group floor empty\ngroup obs empty\n" + OBSTACLES +
          "lattice sq 0.8\n"
          "region below block 1 33 1 11 -0.5 0.5 units box\n"
          "region above block 1 33 13.6 24 -0.5 0.5 units box\n"
@@ -102,6 +102,9 @@ std::vector<std::vector<double>> thermo_rows(const std::string &out) {
   return rows;
 }
 
+class Mpi : public PairStyleTest {};
+class Restart : public PairStyleTest {};
+
 } // namespace
 
 TEST(Errors, EveryBadArgumentNamesTheProblem) {
@@ -114,8 +117,8 @@ TEST(Errors, EveryBadArgumentNamesTheProblem) {
   }
 }
 
-TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce) {
-  const std::string scene = flowing_scene("run 10000\n");
+TEST_P(Mpi, OneAndTwoRanksGiveTheSameCountAndForce) {
+  const std::string scene = flowing_scene("run 10000\n", GetParam());
   const Result one = run_lmp_silo(scene, 1);
   const Result two = run_lmp_silo(scene, 2);
   ASSERT_EQ(one.status, 0) << one.output;
@@ -134,15 +137,17 @@ TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce) {
   }
 }
 
-TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
+SILO_FOR_EACH_PAIR(Mpi);
+
+TEST_P(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   const std::string dir = write_temp("keep", "");
   const std::string d = dir.substr(0, dir.rfind('/'));
-  const Result whole =
-      run_lmp_silo(flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n"));
+  const Result whole = run_lmp_silo(
+      flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n", GetParam()));
   ASSERT_EQ(whole.status, 0) << whole.output;
   // the continuation: same styles re-issued after read_restart, as a user would
-  const std::string cont =
-      "read_restart " + d + "/half.restart\n" + silo_pair() + OBSTACLES + MOTION + "run 5000\n";
+  const std::string cont = "read_restart " + d + "/half.restart\n" + silo_pair(GetParam()) +
+                           OBSTACLES + MOTION + "run 5000\n";
   const Result rest = run_lmp_silo(cont);
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_NE(rest.output.find("group obs already holds 19 grains; building none"),
@@ -160,6 +165,8 @@ TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
       EXPECT_NEAR(ref[c], b[k][c], 1e-6 * (1.0 + std::fabs(ref[c]))) << "step " << ref[0];
   }
 }
+
+SILO_FOR_EACH_PAIR(Restart);
 
 TEST(Plugin, LoadsIntoLammpsWithThePluginPackage) {
   if (std::string(SILO_PLUGIN_LMP).empty())

@@ -30,7 +30,7 @@ struct Collision {
 };
 
 // Two unit grains meet head-on at relative speed v; dt = t_c / steps, t_c from the model.
-Collision head_on(double kn, double gamma_n, double v, double steps) {
+Collision head_on(double kn, double gamma_n, double v, double steps, const std::string &pair) {
   csd::ContactInput in;
   in.kn = kn;
   in.gamma_n = gamma_n;
@@ -41,7 +41,7 @@ Collision head_on(double kn, double gamma_n, double v, double steps) {
   l.cmd("units lj\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
         "comm_modify vel yes\nregion box block 0 20 0 10 -0.5 0.5\ncreate_box 1 box\n"
         "create_atoms 1 single 9.5 5 0\ncreate_atoms 1 single 10.5000000001 5 0");
-  l.cmd("pair_style gran/hertz/history " + num(kn) + " NULL " + num(gamma_n) +
+  l.cmd("pair_style " + pair + " " + num(kn) + " NULL " + num(gamma_n) +
         " NULL 0.0 0\npair_coeff * *\nneighbor 0.3 bin");
   l.cmd("set atom 1 vx " + num(0.5 * v) + "\nset atom 2 vx " + num(-0.5 * v));
   l.cmd("fix nve all nve/sphere\nfix 2d all enforce2d\ntimestep " + num(dt));
@@ -74,11 +74,14 @@ double hertz_contact_time(double kn, double v) {
   return 3.2180655 * std::pow(meff * meff / (K * K * v), 0.2);
 }
 
+class HeadOn : public PairStyleTest {};
+class Static : public PairStyleTest {};
+
 } // namespace
 
-TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer) {
+TEST_P(HeadOn, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer) {
   for (const double kn : {2e8, 2e10}) {
-    const Collision c = head_on(kn, 0.0, 1.0, 200);
+    const Collision c = head_on(kn, 0.0, 1.0, 200, GetParam());
     std::printf("kn=%g: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n", kn,
                 c.contact_time / hertz_contact_time(kn, 1.0), c.ke_ratio - 1);
     EXPECT_NEAR(c.contact_time / hertz_contact_time(kn, 1.0), 1.0, 0.01) << "kn = " << kn;
@@ -86,7 +89,7 @@ TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimes
   }
 }
 
-TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
+TEST_P(HeadOn, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
   // the paper's kn = 2e8, gamma_n = 1e4: e ~ 0.96 at v = 1, lower at higher speed
   double previous = 1.0;
   for (const double v : {0.25, 1.0, 4.0}) {
@@ -95,7 +98,7 @@ TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
     in.gamma_n = 1e4;
     in.v = v;
     const double e_model = csd::contact(in).restitution;
-    const Collision c = head_on(2e8, 1e4, v, 200);
+    const Collision c = head_on(2e8, 1e4, v, 200, GetParam());
     std::printf("kn=2e8 gamma_n=1e4 v=%g: e = %.5f (model %.5f)\n", v, c.restitution, e_model);
     EXPECT_NEAR(c.restitution, e_model, 0.01 * e_model) << "v = " << v;
     EXPECT_LT(c.restitution, previous) << "v = " << v;
@@ -103,11 +106,11 @@ TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
   }
 }
 
-TEST(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
+TEST_P(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
   Lammps l;
   l.cmd(silo_header());
   // frictionless, so the two contacts carry the weight along their normals alone
-  l.cmd("pair_style gran/hertz/history 2e5 NULL 158 NULL 0.0 1\npair_coeff * *");
+  l.cmd("pair_style " + std::string(GetParam()) + " 2e5 NULL 158 NULL 0.0 1\npair_coeff * *");
   l.cmd("group floor empty\nfix floor floor obstacle floor 0 0 type 2"); // closed floor
   l.cmd("create_atoms 1 single 17 0.87 0\ngroup flow subtract all silo_frozen");
   l.cmd("fix nve flow nve/sphere\nfix grav flow gravity 1.0 vector 0 -1 0\nfix 2d all enforce2d");
@@ -128,6 +131,9 @@ TEST(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
   EXPECT_NEAR(sink_sim / sink_model, 1.0, 1e-3);
   EXPECT_NEAR(l.fix_vector("floor", 1), -GRAIN_MASS, 1e-6 * GRAIN_MASS);
 }
+
+SILO_FOR_EACH_PAIR(HeadOn);
+SILO_FOR_EACH_PAIR(Static);
 
 namespace {
 

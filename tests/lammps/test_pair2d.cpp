@@ -1,0 +1,277 @@
+// pair_style gran/hertz/history/2d against LAMMPS's gran/hertz/history: forces and torques on
+// every atom of a dense, sheared packing with contact history, a 100-step trajectory, a restart;
+// the errors of a 3d box and of out-of-plane motion; and inputs/in.silo spreading its grains
+// over two ranks. (Free fall, resting grain, collisions, MPI and restart of the flowing scene
+// are the other tests' own, run with both styles.)
+#include "silo_test.h"
+
+#include "atom.h"
+#include "force.h"
+#include "lammps.h"
+#include "pair_gran_hertz_history_2d.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace silotest;
+using LAMMPS_NS::LAMMPS;
+
+namespace {
+
+const char *PAIR_ARGS[] = {"2e5 2.25e5 158 158 0.36 1", "2e5 2.25e5 158 158 0.36 1 limit_damping"};
+
+std::string pair_lines(const std::string &pair, const std::string &args) {
+  return "pair_style " + pair + " " + args + "\npair_coeff * *\n";
+}
+
+// What a restart does not keep: the fixes and the time step.
+std::string dynamics() {
+  return "fix nve flow nve/sphere\n"
+         "fix grav flow gravity 1.0 vector 0 -1 0\n"
+         "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 20\n"
+         "timestep 1e-4\n";
+}
+
+// What a restart does not keep, after read_restart: silo_pair()'s neighbour settings, this
+// run's pair arguments (same style: the history stays), the floor (adopted) and the dynamics.
+std::string after_restart(const std::string &pair, const std::string &args) {
+  return silo_pair(pair) + pair_lines(pair, args) + "fix floor floor obstacle floor 0 0 type 2\n" +
+         dynamics();
+}
+
+// A dense packing of polydisperse grains (d = 0.95-1, from a lattice of spacing 1 settled for 3
+// time units under gravity) on a frozen floor between walls, then sheared (vx from -0.5 at the
+// bottom to +0.5 at the top) and spun at random; pair_args follow the style's name.
+std::string sheared_packing(const std::string &pair, const std::string &pair_args) {
+  return silo_header(20.0, -2.0, 30.0, pair) + pair_lines(pair, pair_args) +
+         "group floor empty\nfix floor floor obstacle floor 0 0 type 2\n"
+         "lattice hex 1.1547005383792517\n"
+         "region fill block 0.55 19.45 0.9 16 -0.5 0.5 units box\n"
+         "create_atoms 1 region fill\n"
+         "group flow subtract all silo_frozen\n"
+         "variable d atom 0.95+0.05*random(0,1,4711)\n"
+         "set group flow diameter v_d\n" +
+         dynamics() +
+         "run 30000\n"
+         "variable w atom random(-2,2,815)\n"
+         "set group flow omega 0 0 v_w\n"
+         "velocity flow ramp vx -0.5 0.5 y 0 16 sum yes\n";
+}
+
+// Per-atom state by tag: x, y, vx, vy, omega_z, fx, fy, torque_z; z parts must stay 0.
+struct State {
+  std::vector<std::array<double, 8>> a; // index: tag
+  int moving = 0;                       // atoms of type 1
+  double max_abs(int k) const {
+    double m = 0;
+    for (const auto &s : a)
+      m = std::max(m, std::fabs(s[k]));
+    return m;
+  }
+};
+
+State state(LAMMPS *lmp) {
+  const auto *atom = lmp->atom;
+  State s;
+  s.a.assign(atom->natoms + 1, {});
+  for (int i = 0; i < atom->nlocal; i++) {
+    s.a[atom->tag[i]] = {atom->x[i][0],     atom->x[i][1], atom->v[i][0], atom->v[i][1],
+                         atom->omega[i][2], atom->f[i][0], atom->f[i][1], atom->torque[i][2]};
+    s.moving += atom->type[i] == 1;
+    EXPECT_EQ(atom->f[i][2], 0.0);
+    EXPECT_EQ(atom->torque[i][0], 0.0);
+    EXPECT_EQ(atom->torque[i][1], 0.0);
+  }
+  return s;
+}
+
+// Largest difference of component k between two states, relative to the largest |value| of k.
+double max_rel_diff(const State &a, const State &b, int k) {
+  double d = 0;
+  for (size_t t = 1; t < a.a.size(); ++t)
+    d = std::max(d, std::fabs(a.a[t][k] - b.a[t][k]));
+  return d / a.max_abs(k);
+}
+
+// LAMMPS numbers pair styles per process, and a restart file finds the history fix again by an
+// ID that carries the number: each LAMMPS here numbers from 0, as a process of its own would.
+void number_pairs_from_zero() {
+  LAMMPS_NS::Pair::instance_total = 0;
+}
+
+LAMMPS_NS::Pair *make_2d(LAMMPS *lmp) {
+  return new LAMMPS_NS::PairGranHertzHistory2d(lmp);
+}
+
+// A LAMMPS continuing from a restart file written with the stock style; with as_2d, that style's
+// name makes a gran/hertz/history/2d, so both continuations start from the same history.
+void continue_from(Lammps &l, const std::string &restart, const std::string &pair_args,
+                   bool as_2d) {
+  if (as_2d) (*l.lmp->force->pair_map)[STOCK_PAIR] = &make_2d;
+  number_pairs_from_zero();
+  l.cmd("read_restart " + restart);
+  l.cmd(after_restart(STOCK_PAIR, pair_args));
+  ASSERT_EQ(dynamic_cast<LAMMPS_NS::PairGranHertzHistory2d *>(l.lmp->force->pair) != nullptr,
+            as_2d);
+}
+
+class Packing : public ::testing::TestWithParam<const char *> {};
+
+} // namespace
+
+TEST_P(Packing, ForcesTorquesAndA100StepTrajectoryEqualTheStockStyles) {
+  const std::string restart = write_temp("packing.restart", "");
+  {
+    Lammps build;
+    number_pairs_from_zero();
+    build.cmd(sheared_packing(STOCK_PAIR, GetParam()));
+    build.cmd("run 2000\nwrite_restart " + restart); // 0.2 time units: history on every contact
+  }
+  Lammps stock, two_d;
+  continue_from(stock, restart, GetParam(), false);
+  continue_from(two_d, restart, GetParam(), true);
+  // the same state, history included: forces and torques from setup (history read only), then
+  // from one step (history updated)
+  for (const char *run : {"run 0", "run 1"}) {
+    stock.cmd(run);
+    two_d.cmd(run);
+    const State a = state(stock.lmp), b = state(two_d.lmp);
+    // grains with a friction torque (three quarters; not the rattlers and the loose top): the
+    // tangential history is in play
+    int spinning = 0;
+    for (const auto &s : a.a)
+      spinning += std::fabs(s[7]) > 1e-3 * a.max_abs(7);
+    EXPECT_GT(spinning, 0.6 * a.moving) << run;
+    std::printf("%s: largest difference of fx, fy, torque / largest value: %.2g %.2g %.2g\n", run,
+                max_rel_diff(a, b, 5), max_rel_diff(a, b, 6), max_rel_diff(a, b, 7));
+    for (int k = 5; k <= 7; ++k)
+      EXPECT_LE(max_rel_diff(a, b, k), 1e-12) << run << ", component " << k;
+  }
+  // a trajectory of 100 steps more
+  stock.cmd("run 99");
+  two_d.cmd("run 99");
+  const State a = state(stock.lmp), b = state(two_d.lmp);
+  for (int k = 0; k <= 1; ++k) {
+    double d = 0;
+    for (size_t t = 1; t < a.a.size(); ++t)
+      d = std::max(d, std::fabs(a.a[t][k] - b.a[t][k]));
+    std::printf("after 100 steps: largest difference of %s: %.2g d\n", k ? "y" : "x", d);
+    EXPECT_LE(d, 1e-9) << "position component " << k << " (length d)";
+  }
+  for (int k = 2; k <= 7; ++k)
+    EXPECT_LE(max_rel_diff(a, b, k), 1e-9) << "component " << k;
+  EXPECT_GT(a.max_abs(2), 0.3) << "the packing is not sheared: the test would not test friction";
+}
+
+INSTANTIATE_TEST_SUITE_P(Args, Packing, ::testing::ValuesIn(PAIR_ARGS),
+                         [](const ::testing::TestParamInfo<const char *> &p) {
+                           return std::string(p.index == 0 ? "plain" : "limit_damping");
+                         });
+
+TEST(Pair2d, RestartContinuesTheUninterruptedRun) {
+  const std::string restart = write_temp("half.restart", "");
+  Lammps whole;
+  number_pairs_from_zero();
+  whole.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
+  whole.cmd("run 1000\nwrite_restart " + restart + "\nrun 500");
+  Lammps cont;
+  number_pairs_from_zero();
+  cont.cmd("read_restart " + restart);
+  cont.cmd(after_restart(PAIR_2D, PAIR_ARGS[0]));
+  ASSERT_NE(dynamic_cast<LAMMPS_NS::PairGranHertzHistory2d *>(cont.lmp->force->pair), nullptr);
+  cont.cmd("run 500");
+  const State a = state(whole.lmp), b = state(cont.lmp);
+  for (int k = 0; k <= 7; ++k)
+    EXPECT_EQ(max_rel_diff(a, b, k), 0.0) << "component " << k;
+}
+
+TEST(Pair2d, ThreeDimensionalBoxIsRefused) {
+  const Result r = run_lmp_silo("units lj\natom_style sphere\nboundary f f f\n"
+                                "region box block 0 10 0 10 0 10\ncreate_box 1 box\n"
+                                "create_atoms 1 single 5 5 5\ncomm_modify vel yes\n"
+                                "pair_style gran/hertz/history/2d 2e5 NULL 158 NULL 0.36 1\n"
+                                "pair_coeff * *\nrun 0\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: Pair style gran/hertz/history/2d needs a 2d box (dimension 2, "
+                          "this box is 3d); use pair_style gran/hertz/history in 3d"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Pair2d, OutOfPlaneMotionIsRefused) {
+  const Result r = run_lmp_silo(silo_header(34.0, -20.0, 40.0, PAIR_2D) +
+                                "create_atoms 1 single 5 5 0\nset atom 1 omega 0.1 0 0\nrun 0\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: Pair style gran/hertz/history/2d: an atom has a non-zero z, vz, "
+                          "omegax or omegay"),
+            std::string::npos)
+      << r.output;
+}
+
+namespace {
+
+// The "Nlocal: ave max min" lines LAMMPS prints after each run, as (max, min).
+std::vector<std::pair<double, double>> nlocal_lines(const std::string &log) {
+  std::vector<std::pair<double, double>> out;
+  std::istringstream in(log);
+  std::string line, word;
+  while (std::getline(in, line)) {
+    if (line.rfind("Nlocal:", 0) != 0) continue;
+    std::istringstream ls(line);
+    double ave, max, min;
+    ls >> word >> ave >> word >> max >> word >> min;
+    out.emplace_back(max, min);
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(Scene, TwoRanksEachHoldAtLeastFortyPercentOfTheGrains) {
+  const int ngrains = 200;
+  const std::string dir = write_temp("keep", "");
+  const std::string d = dir.substr(0, dir.rfind('/'));
+  const Result r = run(
+      "cd " + d + " && " + mpirun(2) + SILO_LMP_SILO + " -nocite -screen none -in " +
+      SILO_SOURCE_DIR + "/inputs/in.silo -var out scene -var shape none -var W 6 -var ngrains " +
+      std::to_string(ngrains) + " -var hpour 15 -var tsettle_max 60 -var tmax 8 -var tchunk 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream logf(d + "/scene.log");
+  std::stringstream log;
+  log << logf.rdbuf();
+  const auto runs = nlocal_lines(log.str());
+  // the runs: settle checks (the last one ends the fill), then one per discharge chunk, each
+  // listed in scene.progress.txt with the moving grains left
+  std::ifstream progress(d + "/scene.progress.txt");
+  std::vector<double> left;
+  std::string line;
+  while (std::getline(progress, line)) {
+    std::istringstream ls(line);
+    double step, time, counted, remaining;
+    ls >> step >> time >> counted >> remaining;
+    left.push_back(remaining);
+  }
+  ASSERT_GE(left.size(), 3u);
+  ASSERT_GT(runs.size(), left.size());
+  // frozen grains (the floor row, and until the opening the lid in its gap) lie symmetric about
+  // x = 17, half on each rank of a 2 x 1 grid; the rest of a rank's atoms are moving grains
+  const size_t fill = runs.size() - left.size() - 1;
+  const double frozen_fill = runs[fill].first + runs[fill].second - ngrains;
+  const double frozen = runs[fill + 1].first + runs[fill + 1].second - left[0];
+  EXPECT_GT(frozen_fill, frozen) << "the runs and the chunks are not aligned (no lid at the fill)";
+  EXPECT_GE(runs[fill].second - frozen_fill / 2, 0.4 * ngrains) << "after the fill";
+  int checked = 0;
+  for (size_t k = 0; k < left.size() && left[k] >= 50; ++k) { // not the last few grains
+    const auto &[max, min] = runs[fill + 1 + k];
+    EXPECT_EQ(max + min - left[k], frozen) << "the runs and the chunks are not aligned";
+    EXPECT_GE(min - frozen / 2, 0.4 * left[k]) << "discharge chunk " << k;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2) << "the discharge ended before it could be checked";
+}
