@@ -1,11 +1,13 @@
-// Summary of the silo benchmark: reads the LAMMPS logs of the alternating plugin (A) and stock (B)
-// runs and of the parallel runs, and writes docs/results/performance.json. All speeds come from
-// the logs' own "Loop time" lines and timing breakdowns, in one benchmark session.
-//   bench_summary OUT.json DT PLUGIN_FIX_SHARE A1.log B1.log [A2.log B2.log ...]
-//                 --np1 LOG --np2 LOG --partitions LOG0 LOG1 --series A.series B.series
+// Summary of the silo benchmark: reads the LAMMPS logs of the alternating runs - plugin scene with
+// LAMMPS's pair style (A), plugin scene with the 2d pair style (C, "the plugin scene"), stock
+// scene (B) - and of the parallel runs, and writes docs/results/performance.json. All speeds come
+// from the logs' own "Loop time" lines and timing breakdowns, in one benchmark session.
+//   bench_summary OUT.json DT PLUGIN_FIX_SHARE A1.log C1.log B1.log [A2.log C2.log B2.log ...]
+//                 --np1 LOG --np2 LOG --partitions LOG0 LOG1 --series C.series B.series A.series
 //                 --instructions IR_PLUGIN IR_STOCK IR_PLUGIN_FIXES STEPS
+//                 --pair-instructions IR_STOCK_PAIR IR_2D_PAIR --load "L1 L5 L15" "L1 L5 L15" CORES
 // The instruction counts (callgrind, time-step loop only) give ratios that do not depend on the
-// machine's load; the wall times are what a user sees.
+// machine's load; the wall times are what a user sees, with the load average before and after.
 // The series (fix ave/time: time, outflow, Fy) give each scene's discharge and mean load.
 #include "csd/avetime.h"
 #include "csd/log.h"
@@ -16,6 +18,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,6 +54,21 @@ double ns_per_atom_step(const Speed &s) {
   return 1e9 * s.seconds / (double(s.steps) * s.atoms);
 }
 
+// Wall seconds per step of one timing section (Pair, Modify, ...).
+double section_per_step(const Speed &s, const std::string &section) {
+  return s.seconds * s.percent.at(section) / 100.0 / double(s.steps);
+}
+
+// "1.5 1.2 0.9" (uptime's three load averages) as numbers.
+std::vector<double> numbers(const std::string &text) {
+  std::istringstream in(text);
+  std::vector<double> v;
+  double x;
+  while (in >> x)
+    v.push_back(x);
+  return v;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -63,31 +81,40 @@ int main(int argc, char **argv) {
     std::cerr << "bench_summary: missing " << flag << "\n";
     std::exit(2);
   };
-  if (a.size() < 6) {
-    std::cerr
-        << "usage: bench_summary OUT.json DT PLUGIN_FIX_SHARE A.log B.log ... --np1 LOG "
-           "--np2 LOG --partitions LOG0 LOG1 --series A.series B.series --instructions IR_A IR_B "
-           "IR_FIXES STEPS\n";
+  if (a.size() < 7) {
+    std::cerr << "usage: bench_summary OUT.json DT PLUGIN_FIX_SHARE A.log C.log B.log ... --np1 "
+                 "LOG --np2 LOG --partitions LOG0 LOG1 --series C.series B.series A.series "
+                 "--instructions IR_C IR_B IR_FIXES STEPS --pair-instructions IR_STOCK IR_2D "
+                 "--load START END CORES\n";
     return 2;
   }
   const std::string out = a[0];
   const double dt = std::stod(a[1]), fix_share = std::stod(a[2]);
-  std::vector<Speed> A, B;
-  for (size_t i = 3; i + 1 < a.size() && a[i].rfind("--", 0) != 0; i += 2) {
+  // A: plugin scene, stock pair; C: plugin scene, 2d pair (the plugin scene); B: stock scene
+  std::vector<Speed> A, B, C;
+  for (size_t i = 3; i + 2 < a.size() && a[i].rfind("--", 0) != 0; i += 3) {
     A.push_back(speed_of(a[i], dt));
-    B.push_back(speed_of(a[i + 1], dt));
+    C.push_back(speed_of(a[i + 1], dt));
+    B.push_back(speed_of(a[i + 2], dt));
   }
-  double ta = 0, tb = 0, na = 0, nb = 0;
+  double ta = 0, tb = 0, tc = 0, na = 0, nb = 0, pa = 0, pc = 0;
   nlohmann::json pairs = nlohmann::json::array();
   for (size_t k = 0; k < A.size(); ++k) {
     ta += A[k].seconds / A[k].time_units;
     tb += B[k].seconds / B[k].time_units;
-    na += ns_per_atom_step(A[k]);
+    tc += C[k].seconds / C[k].time_units;
+    na += ns_per_atom_step(C[k]);
     nb += ns_per_atom_step(B[k]);
-    pairs.push_back({{"plugin_wall_per_time_unit", A[k].seconds / A[k].time_units},
-                     {"stock_wall_per_time_unit", B[k].seconds / B[k].time_units},
-                     {"plugin_breakdown", A[k].percent},
-                     {"stock_breakdown", B[k].percent}});
+    pa += section_per_step(A[k], "Pair");
+    pc += section_per_step(C[k], "Pair");
+    pairs.push_back(
+        {{"plugin_wall_per_time_unit", C[k].seconds / C[k].time_units},
+         {"plugin_stock_pair_wall_per_time_unit", A[k].seconds / A[k].time_units},
+         {"stock_wall_per_time_unit", B[k].seconds / B[k].time_units},
+         {"pair_speedup", section_per_step(A[k], "Pair") / section_per_step(C[k], "Pair")},
+         {"plugin_breakdown", C[k].percent},
+         {"plugin_stock_pair_breakdown", A[k].percent},
+         {"stock_breakdown", B[k].percent}});
   }
   const double n = static_cast<double>(A.size());
   const Speed np1 = speed_of(value_after("--np1", 1), dt);
@@ -95,33 +122,51 @@ int main(int argc, char **argv) {
   const Speed p0 = speed_of(value_after("--partitions", 1), dt);
   const Speed p1 = speed_of(value_after("--partitions", 2), dt);
   const double single = np1.time_units / np1.seconds; // simulated time per wall second
-  const auto [out_a, fy_a] = discharge_and_load(value_after("--series", 1));
+  const auto [out_c, fy_c] = discharge_and_load(value_after("--series", 1));
   const auto [out_b, fy_b] = discharge_and_load(value_after("--series", 2));
+  const auto [out_a, fy_a] = discharge_and_load(value_after("--series", 3));
   const double ir_a = std::stod(value_after("--instructions", 1));
   const double ir_b = std::stod(value_after("--instructions", 2));
   const double ir_fix = std::stod(value_after("--instructions", 3));
   const double ir_steps = std::stod(value_after("--instructions", 4));
-  nlohmann::json j = {{"speedup_vs_stock", tb / ta},
+  const double ir_pair_stock = std::stod(value_after("--pair-instructions", 1));
+  const double ir_pair_2d = std::stod(value_after("--pair-instructions", 2));
+  const std::vector<double> load_start = numbers(value_after("--load", 1));
+  const std::vector<double> load_end = numbers(value_after("--load", 2));
+  nlohmann::json j = {{"speedup_vs_stock", tb / tc},
+                      {"speedup_vs_stock_pair", ta / tc},
+                      {"pair_speedup", pa / pc},
+                      {"pair_speedup_instructions", ir_pair_stock / ir_pair_2d},
+                      {"load_average",
+                       {{"start_1_5_15_min", load_start},
+                        {"end_1_5_15_min", load_end},
+                        {"cores", std::stoi(value_after("--load", 3))}}},
                       {"plugin_fix_share", fix_share},
                       {"ns_per_atom_step", na / n},
                       {"stock_ns_per_atom_step", nb / n},
-                      {"plugin_wall_per_time_unit", ta / n},
+                      {"plugin_wall_per_time_unit", tc / n},
+                      {"plugin_stock_pair_wall_per_time_unit", ta / n},
                       {"stock_wall_per_time_unit", tb / n},
-                      {"steps_per_run", A.front().steps},
-                      {"atoms", A.front().atoms},
+                      {"plugin_pair_seconds_per_step", pc / n},
+                      {"plugin_stock_pair_pair_seconds_per_step", pa / n},
+                      {"steps_per_run", C.front().steps},
+                      {"atoms", C.front().atoms},
                       {"dt", dt},
                       {"alternating_pairs", pairs},
                       {"speedup_vs_stock_instructions", ir_b / ir_a},
                       {"plugin_fix_share_instructions", ir_fix / ir_a},
-                      {"plugin_instructions_per_atom_step", ir_a / (ir_steps * A.front().atoms)},
+                      {"plugin_instructions_per_atom_step", ir_a / (ir_steps * C.front().atoms)},
                       {"stock_instructions_per_atom_step", ir_b / (ir_steps * B.front().atoms)},
-                      {"plugin_discharged", out_a},
+                      {"plugin_discharged", out_c},
                       {"stock_discharged", out_b},
-                      {"plugin_mean_fy", fy_a},
+                      {"plugin_stock_pair_discharged", out_a},
+                      {"plugin_mean_fy", fy_c},
                       {"stock_mean_fy", fy_b},
+                      {"plugin_stock_pair_mean_fy", fy_a},
                       {"mpi_np2_speedup", (np2.time_units / np2.seconds) / single},
                       {"two_partitions_throughput_vs_one_rank",
                        (p0.time_units / p0.seconds + p1.time_units / p1.seconds) / single},
+                      {"np1_breakdown", np1.percent},
                       {"np2_breakdown", np2.percent}};
   std::ofstream(out) << j.dump(2) << "\n";
   std::cout << j.dump(2) << "\n";
