@@ -191,27 +191,22 @@ TEST(Pair2d, RestartContinuesTheUninterruptedRun) {
     EXPECT_EQ(max_rel_diff(a, b, k), 0.0) << "component " << k;
 }
 
-TEST(Pair2d, ThreeDimensionalBoxIsRefused) {
-  const Result r = run_lmp_silo("units lj\natom_style sphere\nboundary f f f\n"
-                                "region box block 0 10 0 10 0 10\ncreate_box 1 box\n"
-                                "create_atoms 1 single 5 5 5\ncomm_modify vel yes\n"
-                                "pair_style gran/hertz/history/2d 2e5 NULL 158 NULL 0.36 1\n"
-                                "pair_coeff * *\nrun 0\n");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("ERROR: Pair style gran/hertz/history/2d needs a 2d box (dimension 2, "
-                          "this box is 3d); use pair_style gran/hertz/history in 3d"),
-            std::string::npos)
-      << r.output;
-}
-
-TEST(Pair2d, OutOfPlaneMotionIsRefused) {
-  const Result r = run_lmp_silo(silo_header(34.0, -20.0, 40.0, PAIR_2D) +
-                                "create_atoms 1 single 5 5 0\nset atom 1 omega 0.1 0 0\nrun 0\n");
-  EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.output.find("ERROR: Pair style gran/hertz/history/2d: an atom has a non-zero z, vz, "
-                          "omegax or omegay"),
-            std::string::npos)
-      << r.output;
+TEST(Pair2d, ThreeDimensionalBoxAndOutOfPlaneMotionAreRefused) {
+  const std::pair<std::string, std::string> bad[] = {
+      {"units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
+       "create_box 1 box\ncreate_atoms 1 single 5 5 5\ncomm_modify vel yes\n" +
+           pair_lines(PAIR_2D, PAIR_ARGS[0]) + "run 0\n",
+       "ERROR: Pair style gran/hertz/history/2d needs a 2d box (dimension 2, this box is 3d); use "
+       "pair_style gran/hertz/history in 3d"},
+      {silo_header(34.0, -20.0, 40.0, PAIR_2D) +
+           "create_atoms 1 single 5 5 0\nset atom 1 omega 0.1 0 0\nrun 0\n",
+       "ERROR: Pair style gran/hertz/history/2d: an atom has a non-zero z, vz, omegax or omegay"},
+  };
+  for (const auto &[script, message] : bad) {
+    const Result r = run_lmp_silo(script);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  }
 }
 
 namespace {
@@ -233,14 +228,17 @@ std::vector<std::pair<double, double>> nlocal_lines(const std::string &log) {
 
 } // namespace
 
+// A silo taller than wide (20 d x 42 d), which LAMMPS's default grid of two ranks would cut at half
+// its height, above the pile.
 TEST(Scene, TwoRanksEachHoldAtLeastFortyPercentOfTheGrains) {
   const int ngrains = 200;
   const std::string dir = write_temp("keep", "");
   const std::string d = dir.substr(0, dir.rfind('/'));
-  const Result r = run(
-      "cd " + d + " && " + mpirun(2) + SILO_LMP_SILO + " -nocite -screen none -in " +
-      SILO_SOURCE_DIR + "/inputs/in.silo -var out scene -var shape none -var W 6 -var ngrains " +
-      std::to_string(ngrains) + " -var hpour 15 -var tsettle_max 60 -var tmax 8 -var tchunk 1");
+  const Result r =
+      run("cd " + d + " && " + mpirun(2) + SILO_LMP_SILO + " -nocite -screen none -in " +
+          SILO_SOURCE_DIR +
+          "/inputs/in.silo -var out scene -var shape none -var W 6 -var box_w 20 -var ngrains " +
+          std::to_string(ngrains) + " -var hpour 25 -var tsettle_max 60 -var tmax 8 -var tchunk 1");
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream logf(d + "/scene.log");
   std::stringstream log;
@@ -260,7 +258,7 @@ TEST(Scene, TwoRanksEachHoldAtLeastFortyPercentOfTheGrains) {
   ASSERT_GE(left.size(), 3u);
   ASSERT_GT(runs.size(), left.size());
   // frozen grains (the floor row, and until the opening the lid in its gap) lie symmetric about
-  // x = 17, half on each rank of a 2 x 1 grid; the rest of a rank's atoms are moving grains
+  // x = 10, half on each rank of a 2 x 1 grid; the rest of a rank's atoms are moving grains
   const size_t fill = runs.size() - left.size() - 1;
   const double frozen_fill = runs[fill].first + runs[fill].second - ngrains;
   const double frozen = runs[fill + 1].first + runs[fill + 1].second - left[0];

@@ -35,12 +35,6 @@ NUMBERS = {
     "reps": str(len(triples)),
     "atoms": str(j["atoms"]),
     "dt": "{:.4g}".format(j["dt"]),
-    "speedup_vs_stock": "{:.2f}".format(j["speedup_vs_stock"]),
-    "speedup_vs_stock_pair": "{:.2f}".format(j["speedup_vs_stock_pair"]),
-    "speedup_vs_stock_instructions": "{:.2f}".format(j["speedup_vs_stock_instructions"]),
-    "pair_speedup": "{:.2f}".format(j["pair_speedup"]),
-    "pair_speedup_instructions": "{:.2f}".format(j["pair_speedup_instructions"]),
-    "mpi_np2_speedup": "{:.2f}".format(j["mpi_np2_speedup"]),
     "partitions": "{:.2f}".format(j["two_partitions_throughput_vs_one_rank"]),
     "np1_comm": "{:.1f}".format(j["np1_breakdown"]["Comm"]),
     "np2_comm": "{:.1f}".format(j["np2_breakdown"]["Comm"]),
@@ -51,13 +45,14 @@ NUMBERS = {
     "load_end": " / ".join("{:.2f}".format(x) for x in load["end_1_5_15_min"]),
     "cores": str(load["cores"]),
     "fix_share": "{:.2f} %".format(100 * j["plugin_fix_share_instructions"]),
-    "fy_plugin": "{:.4f}".format(j["plugin_mean_fy"]),
-    "fy_stock_pair": "{:.4f}".format(j["plugin_stock_pair_mean_fy"]),
-    "fy_stock": "{:.4f}".format(j["stock_mean_fy"]),
-    "out_plugin": "{:.0f}".format(j["plugin_discharged"]),
-    "out_stock_pair": "{:.0f}".format(j["plugin_stock_pair_discharged"]),
-    "out_stock": "{:.0f}".format(j["stock_discharged"]),
 }
+# ratios with two decimals, mean loads with four, grain counts whole, under the json's own names
+for key in ("speedup_vs_stock", "speedup_vs_stock_pair", "speedup_vs_stock_instructions",
+            "pair_speedup", "pair_speedup_instructions", "mpi_np2_speedup"):
+    NUMBERS[key] = "{:.2f}".format(j[key])
+for scene in ("plugin", "plugin_stock_pair", "stock"):
+    NUMBERS[scene + "_mean_fy"] = "{:.4f}".format(j[scene + "_mean_fy"])
+    NUMBERS[scene + "_discharged"] = "{:.0f}".format(j[scene + "_discharged"])
 
 TABLES = {
     "RESULTS": "\n".join([
@@ -82,9 +77,9 @@ TABLES = {
                                  breakdown(triples[0]["plugin_stock_pair_breakdown"]),
                                  breakdown(triples[0]["stock_breakdown"])),
         "| grains discharged in the run | {} | {} | {} |".format(
-            NUMBERS["out_plugin"], NUMBERS["out_stock_pair"], NUMBERS["out_stock"]),
+            *(NUMBERS[s + "_discharged"] for s in ("plugin", "plugin_stock_pair", "stock"))),
         "| mean obstacle load Fy (rho d^3 g) | {} | {} | {} |".format(
-            NUMBERS["fy_plugin"], NUMBERS["fy_stock_pair"], NUMBERS["fy_stock"]),
+            *(NUMBERS[s + "_mean_fy"] for s in ("plugin", "plugin_stock_pair", "stock"))),
     ]),
     "RATIOS": "\n".join([
         "| ratio | value | goal |",
