@@ -83,7 +83,7 @@ for scene in A C B; do
     --callgrind-out-file="$work/cg.$scene" "$bin" -in "$in" -var restart "$restart" \
     -var kn 2e8 -var dt "$dt" -var steps "$cg_steps" -var nout "$nout" -var pair "$pair" \
     -var out "$work/cg$scene" -log none -screen none -nocite)
-  callgrind_annotate "$work/cg.$scene" 2>/dev/null > "$work/cg.$scene.txt"
+  callgrind_annotate --auto=no "$work/cg.$scene" 2>/dev/null > "$work/cg.$scene.txt"
 done
 ir() { awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}' "$1"; }
 ir_of() { awk -v re="$2" '$0 ~ re {gsub(",", "", $1); s += $1} END {print s + 0}' "$1"; }  # FILE REGEX
