@@ -13,8 +13,10 @@ add_library(silo_styles OBJECT fix_obstacle.cpp fix_outflow.cpp fix_freeze_silo.
                                pair_gran_hertz_history_2d.cpp siloplugin.cpp)
 target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_lammps_headers(silo_styles)
-# the 2d pair style derives from the GRANULAR package's gran/hertz/history
+# the 2d pair style derives from the GRANULAR package's gran/hertz/history; its square roots are of
+# non-negative numbers, so no errno check (the results are the same)
 target_include_directories(silo_styles SYSTEM PUBLIC ${LAMMPS_SOURCE_DIR}/GRANULAR)
+set_source_files_properties(pair_gran_hertz_history_2d.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(silo_styles PUBLIC silo_shapes csd_contact)
 silo_warnings(silo_styles)
 

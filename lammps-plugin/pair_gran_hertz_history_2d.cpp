@@ -97,6 +97,11 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
   const int nlocal = atom->nlocal;
   const int frozenbit = freeze_group_bit;
   const bool shearupdate = !update->setupflag;
+  // the settings as locals: the stores into f, torque and the history could alias members, which
+  // would otherwise be reloaded for every contact
+  const double kn = this->kn, kt = this->kt, gamman = this->gamman, gammat = this->gammat;
+  const double xmu = this->xmu, dt = this->dt;
+  const bool limit_damping = this->limit_damping;
 
   const int *const ilist = list->ilist;
   const int *const numneigh = list->numneigh;
