@@ -46,11 +46,11 @@ NUMBERS = {
     "cores": str(load["cores"]),
     "fix_share": "{:.2f} %".format(100 * j["plugin_fix_share_instructions"]),
 }
-# ratios with three decimals (a goal's verdict must not hang on the rounding), mean loads with
+# ratios with four decimals (a goal's verdict must not hang on the rounding), mean loads with
 # four, grain counts whole, under the json's own names
 for key in ("speedup_vs_stock", "speedup_vs_stock_pair", "speedup_vs_stock_instructions",
             "pair_speedup", "pair_speedup_instructions", "mpi_np2_speedup"):
-    NUMBERS[key] = "{:.3f}".format(j[key])
+    NUMBERS[key] = "{:.4f}".format(j[key])
 for scene in ("plugin", "plugin_stock_pair", "stock"):
     NUMBERS[scene + "_mean_fy"] = "{:.4f}".format(j[scene + "_mean_fy"])
     NUMBERS[scene + "_discharged"] = "{:.0f}".format(j[scene + "_discharged"])
