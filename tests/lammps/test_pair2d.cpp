@@ -30,7 +30,7 @@ std::string pair_lines(const std::string &pair, const std::string &args) {
   return "pair_style " + pair + " " + args + "\npair_coeff * *\n";
 }
 
-// What a restart does not keep: the fixes and the time step.
+// The moving grains' fixes and the time step (a restart keeps neither).
 std::string dynamics() {
   return "fix nve flow nve/sphere\n"
          "fix grav flow gravity 1.0 vector 0 -1 0\n"
