@@ -94,8 +94,8 @@ const char *MOTION =
     "thermo_modify format float %.15g\n"
     "thermo 1000\n";
 
-std::string flowing_scene(const std::string &tail) {
-  return silo_header() + "group floor empty\ngroup obs empty\n" + OBSTACLES +
+std::string flowing_scene(const std::string &tail, const std::string &pair = STOCK_PAIR) {
+  return silo_header(34.0, -20.0, 40.0, pair) + "group floor empty\ngroup obs empty\n" + OBSTACLES +
          "lattice sq 0.8\n"
          "region below block 1 33 1 11 -0.5 0.5 units box\n"
          "region above block 1 33 13.6 24 -0.5 0.5 units box\n"
@@ -128,6 +128,9 @@ std::vector<std::vector<double>> thermo_rows(const std::string &out) {
   return rows;
 }
 
+class Mpi : public PairStyleTest {};
+class Restart : public PairStyleTest {};
+
 } // namespace
 
 TEST(Errors, EveryBadArgumentNamesTheProblem) {
@@ -140,15 +143,15 @@ TEST(Errors, EveryBadArgumentNamesTheProblem) {
   }
 }
 
-TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
+TEST_P(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   const std::string dir = write_temp("keep", "");
   const std::string d = dir.substr(0, dir.rfind('/'));
-  const Result whole =
-      run_lmp_silo(flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n"));
+  const Result whole = run_lmp_silo(
+      flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n", GetParam()));
   ASSERT_EQ(whole.status, 0) << whole.output;
   // the continuation: same styles re-issued after read_restart, as a user would
-  const std::string cont =
-      "read_restart " + d + "/half.restart\n" + silo_pair() + OBSTACLES + MOTION + "run 5000\n";
+  const std::string cont = "read_restart " + d + "/half.restart\n" + silo_pair(GetParam()) +
+                           OBSTACLES + MOTION + "run 5000\n";
   const Result rest = run_lmp_silo(cont);
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_NE(rest.output.find("group obs already holds 19 grains; building none"),
@@ -167,18 +170,22 @@ TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   }
 }
 
+SILO_FOR_EACH_PAIR(Restart);
+
 TEST(Plugin, LoadsIntoLammpsWithThePluginPackage) {
   if (std::string(SILO_PLUGIN_LMP).empty())
     GTEST_SKIP() << "no LAMMPS with PLUGIN given (configure with -DSILO_PLUGIN_LMP=...)";
   const std::string in = write_temp("in.plugin", std::string("plugin load ") + SILO_PLUGIN_SO +
-                                                     "\n" + flowing_scene("run 5000\n"));
+                                                     "\n" + flowing_scene("run 5000\n", PAIR_2D));
   const std::string dir = in.substr(0, in.rfind('/'));
   const Result r = run("cd " + dir + " && " + SILO_PLUGIN_LMP + " -nocite -in " + in);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("Loading plugin: frozen-grain obstacle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Loading plugin: gran/hertz/history with a contact kernel"),
+            std::string::npos);
   EXPECT_NE(r.output.find("fix obstacle obs: built a bar of 19 grains"), std::string::npos);
   // the same scene in lmp_silo gives the same numbers
-  const Result ref = run_lmp_silo(flowing_scene("run 5000\n"));
+  const Result ref = run_lmp_silo(flowing_scene("run 5000\n", PAIR_2D));
   const auto a = thermo_rows(r.output), b = thermo_rows(ref.output);
   ASSERT_EQ(a.size(), 6u);
   ASSERT_EQ(b.size(), a.size());
