@@ -23,7 +23,18 @@ if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/lammps.h" OR NOT EXISTS "${LAMMPS_SOURCE_DIR
   message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is not a LAMMPS src/ directory")
 endif()
 file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _silo_hdr_version REGEX "LAMMPS_VERSION")
-message(STATUS "LAMMPS headers: ${LAMMPS_SOURCE_DIR} (${_silo_hdr_version})")
+# LAMMPS has no numeric version macro: LAMMPS_VERSION_NUMBER (YYYYMMDD) from "4 Feb 2025", for
+# lammps-plugin/silo_compat.cpp.
+if(NOT _silo_hdr_version MATCHES "\"([0-9]+) ([A-Z][a-z][a-z])[a-z]* ([0-9][0-9][0-9][0-9])\"")
+  message(FATAL_ERROR "No release date in ${LAMMPS_SOURCE_DIR}/version.h: ${_silo_hdr_version}")
+endif()
+set(_silo_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+list(FIND _silo_months "${CMAKE_MATCH_2}" _silo_month)
+if(_silo_month LESS 0)
+  message(FATAL_ERROR "Unknown month in ${LAMMPS_SOURCE_DIR}/version.h: ${_silo_hdr_version}")
+endif()
+math(EXPR LAMMPS_VERSION_NUMBER "${CMAKE_MATCH_3} * 10000 + (${_silo_month} + 1) * 100 + ${CMAKE_MATCH_1}")
+message(STATUS "LAMMPS headers: ${LAMMPS_SOURCE_DIR} (${_silo_hdr_version}, ${LAMMPS_VERSION_NUMBER})")
 
 find_package(MPI REQUIRED COMPONENTS CXX)
 
@@ -40,6 +51,7 @@ message(STATUS "LAMMPS library: ${LAMMPS_LIBRARY}${LAMMPS_DIR}")
 # LAMMPS include directory (Debian's incomplete one comes with LAMMPS::lammps).
 function(silo_lammps_headers target)
   target_include_directories(${target} SYSTEM BEFORE PRIVATE ${LAMMPS_SOURCE_DIR})
-  target_compile_definitions(${target} PRIVATE LAMMPS_SMALLBIG)
+  target_compile_definitions(${target} PRIVATE LAMMPS_SMALLBIG
+                             LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
   target_link_libraries(${target} PRIVATE MPI::MPI_CXX)
 endfunction()

@@ -9,6 +9,7 @@ target_include_directories(silo_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_warnings(silo_shapes)
 
 add_library(silo_styles OBJECT fix_obstacle.cpp fix_outflow.cpp fix_freeze_silo.cpp fix_stability.cpp
+                               silo_compat.cpp
                                compute_obstacle_profile.cpp compute_silo_exit.cpp siloplugin.cpp)
 target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_lammps_headers(silo_styles)

@@ -23,6 +23,7 @@
 #include "update.h"
 
 #include "shapes.h"
+#include "silo_compat.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,8 +50,7 @@ FixObstacle::FixObstacle(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, "fix obstacle: missing shape (use circle, ellipse, triangle, "
                       "itriangle, bar, polygon or floor)");
   if (domain->dimension != 2) error->all(FLERR, "fix obstacle: requires dimension 2");
-  if (!atom->sphere_flag || !atom->radius_flag || !atom->rmass_flag || !atom->omega_flag ||
-      !atom->torque_flag)
+  if (!SiloCompat::sphere_atoms(atom))
     error->all(FLERR, "fix obstacle: requires atom_style sphere (radius, rmass, omega, torque)");
 
   vector_flag = 1;
@@ -339,7 +339,7 @@ void FixObstacle::gather() {
 // Refuse set-ups that would move the grains or give them the wrong effective mass.
 
 void FixObstacle::init() {
-  const int ifreeze = modify->find_fix_by_style("^freeze");
+  const int ifreeze = SiloCompat::find_fix_by_style(modify, "^freeze");
   if (ifreeze < 0 || strcmp(modify->fix[ifreeze]->id, FREEZE_FIX) != 0)
     error->all(FLERR,
                "fix obstacle: fix {} ({}) comes before the obstacles' freeze marker; granular pair "

@@ -25,9 +25,9 @@
 #include "update.h"
 
 #include "GRANULAR/fix_wall_gran.h"
-#include "GRANULAR/pair_gran_hooke_history.h"
 
 #include "csd/stability.h"
+#include "silo_compat.h"
 
 #include <algorithm>
 #include <cmath>
@@ -39,20 +39,47 @@ using namespace FixConst;
 
 namespace {
 
-// Read-only access to the contact parameters that LAMMPS keeps protected: a pointer to member
-// named through a derived class is a pointer to the base's member, legal to apply to the base.
-struct PairParams : PairGranHookeHistory {
-  static double kn_of(PairGranHookeHistory *p) { return p->*(&PairParams::kn); }
-  static double gamman_of(PairGranHookeHistory *p) { return p->*(&PairParams::gamman); }
-};
-struct WallParams : FixWallGran {
-  static double kn_of(FixWallGran *w) { return w->*(&WallParams::kn); }
-  static double gamman_of(FixWallGran *w) { return w->*(&WallParams::gamman); }
-  static int style_of(FixWallGran *w) { return w->*(&WallParams::pairstyle); }
-};
-
 const char *model_name(csd::ContactModel m) {
   return m == csd::ContactModel::Hertz ? "Hertz" : "Hooke";
+}
+
+constexpr const char *CHECKED_MODELS =
+    "fix stability checks normal hooke with damping none, mass_velocity or velocity, and normal "
+    "hertz or hertz/material with damping none or viscoelastic";
+
+/* ---------------------------------------------------------------------- */
+// The csd model of a LAMMPS contact law, or false: csd has Hooke with a mass-scaled dashpot and
+// Hertz with the viscoelastic one. in.mass and in.partner must be set (velocity damping's
+// coefficient is per effective mass).
+
+bool to_csd(const SiloCompat::NormalContact &c, csd::ContactInput &in) {
+  in.kn = c.k;
+  if (c.normal == "hooke") {
+    in.model = csd::ContactModel::Hooke;
+    if (c.damping == "none") {
+      in.gamma_n = 0.0;
+    } else if (c.damping == "mass_velocity") {
+      in.gamma_n = c.damp;
+    } else if (c.damping == "velocity") {
+      // F = -damp v_n = -meff (damp / meff) v_n
+      in.gamma_n = 0.0;
+      in.gamma_n = c.damp / csd::contact(in).meff;
+    } else {
+      return false;
+    }
+    return true;
+  }
+  if (c.normal == "hertz" || c.normal == "hertz/material") {
+    in.model = csd::ContactModel::Hertz;
+    if (c.damping == "none")
+      in.gamma_n = 0.0;
+    else if (c.damping == "viscoelastic")
+      in.gamma_n = c.damp;
+    else
+      return false;
+    return true;
+  }
+  return false;
 }
 
 } // namespace
@@ -95,8 +122,8 @@ FixStability::FixStability(LAMMPS *lmp, int narg, char **arg)
   if (fail_divisor > warn_divisor)
     error->all(FLERR, "fix stability: stop ({}) must not exceed warn ({}) steps per contact",
                fail_divisor, warn_divisor);
-  if (!atom->radius_flag || !atom->rmass_flag)
-    error->all(FLERR, "fix stability: requires atom_style sphere (radius, rmass)");
+  if (!SiloCompat::sphere_atoms(atom))
+    error->all(FLERR, "fix stability: requires atom_style sphere (radius, rmass, omega, torque)");
 
   vector_flag = 1;
   size_vector = 6;
@@ -114,14 +141,11 @@ int FixStability::setmask() {
 // Contact durations of every kind of contact in the run, and the verdict on the time step.
 
 void FixStability::init() {
-  auto pair = dynamic_cast<PairGranHookeHistory *>(force->pair);
-  if (!pair || !force->pair_match("^gran/h", 0))
-    error->all(FLERR,
-               "fix stability: needs pair_style gran/hooke, gran/hooke/history or "
-               "gran/hertz/history (found {})",
-               force->pair_style ? force->pair_style : "none");
-  const auto model =
-      force->pair_match("^gran/hertz", 0) ? csd::ContactModel::Hertz : csd::ContactModel::Hooke;
+  std::vector<SiloCompat::NormalContact> laws;
+  std::string why;
+  if (!SiloCompat::pair_contacts(lmp, laws, why))
+    error->all(FLERR, "fix stability: cannot check pair_style {}: {}",
+               force->pair_style ? force->pair_style : "none", why);
 
   // the grains of the group: smallest mass and radius give the shortest contacts
   double mlo = 1e300, rlo = 1e300;
@@ -142,7 +166,7 @@ void FixStability::init() {
   double v = vimpact;
   if (v <= 0.0) {
     double g = 1.0;
-    const int igrav = modify->find_fix_by_style("^gravity");
+    const int igrav = SiloCompat::find_fix_by_style(modify, "^gravity");
     if (igrav >= 0) {
       int dim;
       auto gvec = static_cast<double *>(modify->fix[igrav]->extract("gvec", dim));
@@ -154,39 +178,32 @@ void FixStability::init() {
   }
   if (max_speed <= 0.0) max_speed = 3.0 * v;
 
+  // every kind of contact: each pair law against a moving and a frozen grain, each wall
   struct Kind {
-    const char *name;
-    csd::ContactModel model;
-    double kn, gamman;
+    std::string name;
+    SiloCompat::NormalContact law;
     csd::Partner partner;
   };
-  std::vector<Kind> kinds = {{"grain-grain", model, PairParams::kn_of(pair),
-                              PairParams::gamman_of(pair), csd::Partner::Grain},
-                             {"grain-frozen grain", model, PairParams::kn_of(pair),
-                              PairParams::gamman_of(pair), csd::Partner::FrozenGrain}};
+  std::vector<Kind> kinds;
+  for (const auto &law : laws) {
+    const std::string types =
+        law.itype ? fmt::format(" (types {} {})", law.itype, law.jtype) : std::string();
+    kinds.push_back({"grain-grain" + types, law, csd::Partner::Grain});
+    kinds.push_back({"grain-frozen grain" + types, law, csd::Partner::FrozenGrain});
+  }
   for (int i = 0; i < modify->nfix; i++) {
     auto wall = dynamic_cast<FixWallGran *>(modify->fix[i]);
     if (!wall) continue;
-    const int style = WallParams::style_of(wall);
-    if (style == FixWallGran::GRANULAR) {
-      if (comm->me == 0)
-        error->warning(FLERR, "fix stability: wall {} uses the granular model; not checked",
-                       wall->id);
-      continue;
-    }
-    kinds.push_back(
-        {"grain-wall",
-         style == FixWallGran::HERTZ_HISTORY ? csd::ContactModel::Hertz : csd::ContactModel::Hooke,
-         WallParams::kn_of(wall), WallParams::gamman_of(wall), csd::Partner::Wall});
+    SiloCompat::NormalContact law;
+    if (!SiloCompat::wall_contact(wall, laws.front(), law, why))
+      error->all(FLERR, "fix stability: cannot check fix {} ({}): {}", wall->id, wall->style, why);
+    kinds.push_back({fmt::format("grain-wall {}", wall->id), law, csd::Partner::Wall});
   }
 
   tcontact = dt_max = dt_hard = 1e300;
   std::string report;
   for (const Kind &k : kinds) {
     csd::ContactInput in;
-    in.model = k.model;
-    in.kn = k.kn;
-    in.gamma_n = k.gamman;
     in.mass = all[0];
     in.radius = all[1];
     in.partner = k.partner;
@@ -195,15 +212,23 @@ void FixStability::init() {
     in.fail_divisor = fail_divisor;
     csd::ContactResult r;
     try {
+      if (!to_csd(k.law, in)) {
+        if (comm->me == 0)
+          error->warning(FLERR,
+                         "fix stability: {} contact (normal {}, damping {}) is not checked: {}",
+                         k.name, k.law.normal, k.law.damping, CHECKED_MODELS);
+        continue;
+      }
       r = csd::contact(in);
     } catch (std::exception &e) {
       error->all(FLERR, "fix stability: {} contact ({} kn = {}, gamma_n = {}): {}", k.name,
-                 model_name(k.model), k.kn, k.gamman, e.what());
+                 model_name(in.model), in.kn, in.gamma_n, e.what());
     }
     report += fmt::format("  {:<18s} {} kn = {:.6g} gamma_n = {:.6g}: t_c = {:.6g}, e = {:.4f}, "
-                          "largest overlap {:.3g} d, damping limit {:.3g}\n",
-                          k.name, model_name(k.model), k.kn, k.gamman, r.contact_time,
-                          r.restitution, r.delta_max / (2.0 * all[1]), r.dt_damping);
+                          "largest overlap {:.3g} d, damping limit {:.3g}{}\n",
+                          k.name, model_name(in.model), in.kn, in.gamma_n, r.contact_time,
+                          r.restitution, r.delta_max / (2.0 * all[1]), r.dt_damping,
+                          k.law.assumed.empty() ? "" : " (" + k.law.assumed + ")");
     if (r.contact_time < tcontact) {
       tcontact = r.contact_time;
       restitution = r.restitution;

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite from a fresh Debian bookworm machine: installs what is missing, fetches the
-# LAMMPS source package (headers) and builds a LAMMPS with PLUGIN for the plugin-load test (both
-# cached in ~/.cache/silocsd), configures, builds, runs ctest; then the same tests again in an
-# AddressSanitizer/UndefinedBehaviorSanitizer build.
+# LAMMPS source packages (bookworm's, for the headers of the installed LAMMPS 29 Sep 2021, and
+# trixie's 4 Feb 2025) and builds from each a LAMMPS with PLUGIN (all cached in ~/.cache/silocsd;
+# the 2025 build takes 10-25 minutes on two cores, once), configures, builds, runs ctest against
+# 29 Sep 2021; then the plugin, lmp_silo and the LAMMPS-level tests (ctest label lammps) against
+# 4 Feb 2025 in BUILD-lammps2025, with `plugin load` into its own lmp; then the 29 Sep 2021 tests
+# again in an AddressSanitizer/UndefinedBehaviorSanitizer build.
 #   scripts/test.sh [--no-sanitize]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -10,9 +13,18 @@ build=${SILOCSD_BUILD:-$top/build}
 jobs=$(nproc)
 bash "$top/scripts/deps.sh"
 plugin_lmp=$(bash "$top/cmake/lammps-source.sh" plugin)
+current_lmp=$(bash "$top/cmake/lammps-source.sh" current)
+current_src=$(bash "$top/cmake/lammps-source.sh" current-src)
 
 bash "$top/scripts/build.sh" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_PLUGIN_LMP="$plugin_lmp"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+# LAMMPS 4 Feb 2025: its headers and liblammps (beside its lmp), as for a cluster's LAMMPS
+cmake -S "$top" -B "$build-lammps2025" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLAMMPS_SOURCE_DIR="$current_src/src" -DLAMMPS_LIBRARY="$(dirname "$current_lmp")/liblammps.so" \
+  -DSILO_PLUGIN_LMP="$current_lmp" -DSILO_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build-lammps2025" -j "$jobs" --target silo_lammps_tests
+ctest --test-dir "$build-lammps2025" --output-on-failure -j "$jobs" -L lammps
 
 if [[ ${1:-} != --no-sanitize ]]; then
   # MPI and LAMMPS (not instrumented) keep memory to the end on purpose: leaks are not errors here

@@ -14,11 +14,16 @@ target_compile_definitions(silo_testlib PUBLIC
   SILO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 silo_warnings(silo_testlib)
 
-foreach(t test_obstacle test_outflow test_processes test_stability test_extremes test_computes)
+# label lammps and target silo_lammps_tests: scripts/test.sh builds and runs only these against a
+# second LAMMPS version (ctest -L lammps)
+set(_silo_lammps_tests test_obstacle test_outflow test_processes test_stability test_extremes
+                       test_computes)
+foreach(t ${_silo_lammps_tests})
   add_executable(${t} ${t}.cpp)
   silo_lammps_headers(${t})
   target_link_libraries(${t} PRIVATE silo_testlib)
   silo_warnings(${t})
   add_dependencies(${t} lmp_silo siloplugin)
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS lammps)
 endforeach()
+add_custom_target(silo_lammps_tests DEPENDS ${_silo_lammps_tests})
