@@ -60,6 +60,13 @@ bool sphere_atoms(const Atom *atom) {
   return atom->radius_flag && atom->rmass_flag && atom->omega_flag && atom->torque_flag;
 }
 
+/* ---------------------------------------------------------------------- */
+// The granular-model classes, detected at compile time.
+
+bool granular_models() {
+  return SILO_GRANULAR_MODELS;
+}
+
 namespace {
 
 /* ---------------------------------------------------------------------- */

@@ -49,6 +49,10 @@ int find_fix_by_style(LAMMPS_NS::Modify *modify, const std::string &regex);
 // per-property flags exist in every version, Atom::sphere_flag only until 2022.
 bool sphere_atoms(const LAMMPS_NS::Atom *atom);
 
+// Whether this LAMMPS has the granular-model classes (2023 on): then pair granular and every
+// fix wall/gran model are read, else only the gran/* pair styles and the walls' kn and gamma_n.
+bool granular_models();
+
 // A normal contact law in the vocabulary of pair granular's sub-models, whatever style set it:
 // pair gran/hooke[/history] is normal "hooke" with damping "mass_velocity", gran/hertz/history
 // normal "hertz" with damping "viscoelastic" (as LAMMPS itself maps them since 2023).

@@ -7,6 +7,7 @@
 #include "lammps.h"
 
 #include "csd/stability.h"
+#include "silo_compat.h"
 
 #include <gtest/gtest.h>
 
@@ -200,4 +201,102 @@ TEST(Guard, AGrainFasterThanVmaxStopsTheRun) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("ERROR: fix stability: largest grain speed"), std::string::npos)
       << r.output;
+}
+
+namespace {
+
+// fix stability's report on one grain in a box with the given pair style and walls (run 0).
+Result stability_report(const std::string &contacts) {
+  return run_lmp_silo("units lj\ndimension 2\natom_style sphere\nboundary f f p\n"
+                      "comm_modify vel yes\nregion box block 0 10 0 10 -0.5 0.5\n"
+                      "create_box 2 box\ncreate_atoms 1 single 5 5 0\n" +
+                      contacts +
+                      "\nfix nve all nve/sphere\nfix 2d all enforce2d\n"
+                      "fix stab all stability v 1\ntimestep 1e-5\nrun 0\n");
+}
+
+bool has(const Result &r, const std::string &text) {
+  return r.output.find(text) != std::string::npos;
+}
+
+// pair granular hertz/material E, nu: LAMMPS's kn = 4/3 E* with E* = E / (2 (1 - nu^2)).
+double hertz_material_kn(double E, double nu) {
+  return 4.0 / 3.0 * E / (2.0 * (1.0 - nu * nu));
+}
+
+std::string g6(double x) { // as fix stability prints kn and gamma_n
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", x);
+  return buf;
+}
+
+} // namespace
+
+TEST(Contacts, ClassicPairAndWallCoefficientsAreReadInEveryVersion) {
+  const Result r = stability_report(
+      "pair_style gran/hertz/history 2e5 NULL 158 NULL 0.5 1\npair_coeff * *\n"
+      "fix hertzwall all wall/gran hertz/history 3e5 NULL 120 NULL 0.5 1 xplane 0 10\n"
+      "fix hookewall all wall/gran hooke 1e5 NULL 50 NULL 0.5 0 yplane 0 10");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "grain-grain        Hertz kn = 200000 gamma_n = 158: t_c")) << r.output;
+  EXPECT_TRUE(has(r, "grain-frozen grain Hertz kn = 200000 gamma_n = 158: t_c")) << r.output;
+  EXPECT_TRUE(has(r, "grain-wall hertzwall Hertz kn = 300000 gamma_n = 120: t_c")) << r.output;
+  // a history-free hooke wall is recognised as Hooke even where the wall's model is hidden
+  EXPECT_TRUE(has(r, "grain-wall hookewall Hooke kn = 100000 gamma_n = 50: t_c")) << r.output;
+}
+
+TEST(Contacts, PairGranularHertzMaterialGivesFourThirdsOfTheEffectiveModulus) {
+  // types 1 and 2 of different moduli: their pair's E* is mixed by LAMMPS
+  const Result r = stability_report(
+      "pair_style granular\n"
+      "pair_coeff 1 1 hertz/material 1e5 0.5 0.3 tangential linear_nohistory 1.0 0.4\n"
+      "pair_coeff 2 2 hertz/material 3e5 0.5 0.3 tangential linear_nohistory 1.0 0.4\n"
+      "fix w all wall/gran granular hertz/material 1e5 0.5 0.3 tangential linear_nohistory 1.0 "
+      "0.4 xplane 0 10");
+  if (!SiloCompat::granular_models()) {
+    EXPECT_NE(r.status, 0);
+    EXPECT_TRUE(has(r, "ERROR: fix stability: cannot check pair_style granular")) << r.output;
+    return;
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  const double mixed = 1.0 / ((1.0 - 0.09) / 1e5 + (1.0 - 0.09) / 3e5); // E* of types 1 and 2
+  EXPECT_TRUE(has(r, "grain-grain (types 1 1) Hertz kn = " + g6(hertz_material_kn(1e5, 0.3)) +
+                         " gamma_n = 0.5: t_c"))
+      << r.output;
+  EXPECT_TRUE(has(r, "grain-grain (types 2 2) Hertz kn = " + g6(hertz_material_kn(3e5, 0.3))))
+      << r.output;
+  EXPECT_TRUE(has(r, "grain-grain (types 1 2) Hertz kn = " + g6(4.0 / 3.0 * mixed))) << r.output;
+  EXPECT_TRUE(has(r, "grain-wall w Hertz kn = " + g6(hertz_material_kn(1e5, 0.3)))) << r.output;
+}
+
+TEST(Contacts, PairGranularHookeWithVelocityDampingIsPerEffectiveMass) {
+  const Result r = stability_report("pair_style granular\npair_coeff * * hooke 1e5 10 damping "
+                                    "velocity tangential linear_nohistory 1.0 0.4");
+  if (!SiloCompat::granular_models()) {
+    EXPECT_NE(r.status, 0);
+    return;
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  // F = -10 v_n = -m_eff gamma_n v_n: m_eff = m/2 between grains, m against a frozen grain
+  EXPECT_TRUE(
+      has(r, "grain-grain (types 1 1) Hooke kn = 100000 gamma_n = " + g6(10.0 / (GRAIN_MASS / 2))))
+      << r.output;
+  EXPECT_TRUE(
+      has(r, "grain-frozen grain (types 1 1) Hooke kn = 100000 gamma_n = " + g6(10.0 / GRAIN_MASS)))
+      << r.output;
+}
+
+TEST(Contacts, AModelWithoutAFormulaIsNamedNotGuessed) {
+  const Result r = stability_report(
+      "pair_style granular\npair_coeff * * hertz/material 1e5 0.8 0.3 damping tsuji tangential "
+      "linear_nohistory 1.0 0.4");
+  if (!SiloCompat::granular_models()) {
+    EXPECT_NE(r.status, 0);
+    return;
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "WARNING: fix stability: grain-grain (types 1 1) contact (normal "
+                     "hertz/material, damping tsuji) is not checked"))
+      << r.output;
+  EXPECT_FALSE(has(r, "grain-grain (types 1 1) Hertz")) << r.output;
 }
