@@ -1,13 +1,15 @@
 /* ----------------------------------------------------------------------
    SiloCSD: fix stability
 
-   At init, reads the contact parameters of the granular pair style and of
-   every fix wall/gran, computes the contact duration and restitution of
-   each kind of contact (grain-grain, grain-frozen grain, grain-wall) with
-   the same formulas as `csd stability`, prints them, warns when the time
-   step exceeds t_c / warn_divisor and stops past t_c / fail_divisor. Every
-   N steps it measures the largest overlap and the largest speed, and
-   stops with the likely cause instead of letting the run write garbage.
+   At init, reads the normal contact laws of the granular pair style (per
+   type pair for pair granular) and of every fix wall/gran (silo_compat:
+   public interfaces only, as far as the LAMMPS version allows), computes
+   the contact duration and restitution of each kind of contact
+   (grain-grain, grain-frozen grain, grain-wall) with the same formulas as
+   `csd stability`, prints them, warns when the time step exceeds
+   t_c / warn_divisor and stops past t_c / fail_divisor. Every N steps it
+   measures the largest overlap and the largest speed, and stops with the
+   likely cause instead of letting the run write garbage.
 ------------------------------------------------------------------------- */
 
 #include "fix_stability.h"
@@ -31,7 +33,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 using namespace LAMMPS_NS;
