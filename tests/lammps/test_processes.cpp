@@ -108,7 +108,13 @@ TEST(Errors, EveryBadArgumentNamesTheProblem) {
   for (const auto &bad : BAD) {
     const Result r = run_lmp_silo(silo_header() + "group obs empty\n" + bad.lines + "\n");
     EXPECT_NE(r.status, 0) << bad.what;
-    EXPECT_NE(r.output.find(std::string("ERROR: ") + bad.message), std::string::npos)
+    // LAMMPS 4 Feb 2025's granular pair styles refuse a second fix freeze themselves, in their
+    // init, before fix obstacle's; 29 Sep 2021 has no such message
+    const bool lammps_refused =
+        bad.what == std::string("fix freeze") &&
+        r.output.find("ERROR: Only one fix freeze command at a time allowed") != std::string::npos;
+    EXPECT_TRUE(lammps_refused ||
+                r.output.find(std::string("ERROR: ") + bad.message) != std::string::npos)
         << bad.what << ":\n"
         << r.output.substr(r.output.size() > 600 ? r.output.size() - 600 : 0);
   }

@@ -251,8 +251,8 @@ TEST(Contacts, PairGranularHertzMaterialGivesFourThirdsOfTheEffectiveModulus) {
       "pair_style granular\n"
       "pair_coeff 1 1 hertz/material 1e5 0.5 0.3 tangential linear_nohistory 1.0 0.4\n"
       "pair_coeff 2 2 hertz/material 3e5 0.5 0.3 tangential linear_nohistory 1.0 0.4\n"
-      "fix w all wall/gran granular hertz/material 1e5 0.5 0.3 tangential linear_nohistory 1.0 "
-      "0.4 xplane 0 10");
+      "fix granwall all wall/gran granular hertz/material 1e5 0.5 0.3 tangential linear_nohistory "
+      "1.0 0.4 xplane 0 10");
   if (!SiloCompat::granular_models()) {
     EXPECT_NE(r.status, 0);
     EXPECT_TRUE(has(r, "ERROR: fix stability: cannot check pair_style granular")) << r.output;
@@ -266,7 +266,8 @@ TEST(Contacts, PairGranularHertzMaterialGivesFourThirdsOfTheEffectiveModulus) {
   EXPECT_TRUE(has(r, "grain-grain (types 2 2) Hertz kn = " + g6(hertz_material_kn(3e5, 0.3))))
       << r.output;
   EXPECT_TRUE(has(r, "grain-grain (types 1 2) Hertz kn = " + g6(4.0 / 3.0 * mixed))) << r.output;
-  EXPECT_TRUE(has(r, "grain-wall w Hertz kn = " + g6(hertz_material_kn(1e5, 0.3)))) << r.output;
+  EXPECT_TRUE(has(r, "grain-wall granwall Hertz kn = " + g6(hertz_material_kn(1e5, 0.3))))
+      << r.output;
 }
 
 TEST(Contacts, PairGranularHookeWithVelocityDampingIsPerEffectiveMass) {
