@@ -82,7 +82,7 @@ buildlmp() {
     echo "$build/lmp"
     return
   fi
-  log "building LAMMPS ($src) with PLUGIN and GRANULAR in $build (5-10 minutes on two cores)"
+  log "building LAMMPS ($src) with PLUGIN and GRANULAR in $build (5-10 minutes on two idle cores)"
   cmake -S "$src/cmake" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=ON \
     -DBUILD_SHARED_LIBS=ON -DLAMMPS_SIZES=smallbig -DPKG_GRANULAR=ON -DPKG_PLUGIN=ON \
     -DBUILD_OMP=OFF -DWITH_JPEG=OFF -DWITH_PNG=OFF -DWITH_FFMPEG=OFF -DWITH_GZIP=ON "$@" \

@@ -2,10 +2,10 @@
 # The whole test suite from a fresh Debian bookworm machine: installs what is missing, fetches the
 # LAMMPS source packages (bookworm's, for the headers of the installed LAMMPS 29 Sep 2021, and
 # trixie's 4 Feb 2025) and builds from each a LAMMPS with PLUGIN (all cached in ~/.cache/silocsd;
-# the 2025 build takes 10-25 minutes on two cores, once), configures, builds, runs ctest against
-# 29 Sep 2021; then the plugin, lmp_silo and the LAMMPS-level tests (ctest label lammps) against
-# 4 Feb 2025 in BUILD-lammps2025, with `plugin load` into its own lmp; then the 29 Sep 2021 tests
-# again in an AddressSanitizer/UndefinedBehaviorSanitizer build.
+# the 2025 build takes about 7 minutes on two idle cores, once), configures, builds, runs ctest
+# against 29 Sep 2021; then the plugin, lmp_silo and the LAMMPS-level tests (ctest label lammps)
+# against 4 Feb 2025 in BUILD-lammps2025, with `plugin load` into its own lmp; then the 29 Sep 2021
+# tests again in an AddressSanitizer/UndefinedBehaviorSanitizer build.
 #   scripts/test.sh [--no-sanitize]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
