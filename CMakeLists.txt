@@ -20,9 +20,21 @@ option(SILO_BUILD_ANALYSIS "Build the analysis library and the csd CLI" ON)
 option(SILO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 option(SILO_BUILD_BENCHMARKS "Build the benchmarks (not part of the test suite)" ON)
+option(SILO_FUZZ "Build the readers' libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 if(SILO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SILO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR BUILD_TESTING OR SILO_BUILD_PLUGIN)
+    message(FATAL_ERROR "SILO_FUZZ needs clang++, BUILD_TESTING=OFF and SILO_BUILD_PLUGIN=OFF "
+                        "(scripts/fuzz.sh configures it).")
+  endif()
+  # Every library coverage-instrumented for libFuzzer; any sanitizer report ends the run.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +57,8 @@ if(SILO_BUILD_PLUGIN)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
+elseif(SILO_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SILO_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)

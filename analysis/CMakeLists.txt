@@ -6,7 +6,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The contact formulas alone (GSL only): also linked into the LAMMPS plugin's stability guard.
-add_library(csd_contact STATIC src/stability.cpp src/errors.cpp)
+add_library(csd_contact STATIC src/stability.cpp src/errors.cpp src/gsl_guard.cpp)
 target_include_directories(csd_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd_contact PUBLIC GSL::gsl)
 silo_warnings(csd_contact)

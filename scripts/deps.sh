@@ -6,7 +6,7 @@ set -euo pipefail
 pkgs=(build-essential cmake pkg-config git ca-certificates dpkg-dev
   lammps liblammps-dev libopenmpi-dev openmpi-bin
   libeigen3-dev libgsl-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libfmt-dev
-  nlohmann-json3-dev zlib1g-dev gnuplot-nox python3)
+  nlohmann-json3-dev zlib1g-dev gnuplot-nox python3 clang libclang-rt-14-dev)
 [[ ${1:-} == bench ]] && pkgs+=(python3-numpy linux-perf valgrind)
 missing=()
 for p in "${pkgs[@]}"; do

@@ -13,6 +13,7 @@ plugin_lmp=$(bash "$top/cmake/lammps-source.sh" plugin)
 
 bash "$top/scripts/build.sh" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_PLUGIN_LMP="$plugin_lmp"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+bash "$top/scripts/fuzz.sh" "$build-fuzz" # every reader under libFuzzer, FUZZ_SECONDS (60) each
 
 if [[ ${1:-} != --no-sanitize ]]; then
   # MPI and LAMMPS (not instrumented) keep memory to the end on purpose: leaks are not errors here

@@ -1,6 +1,7 @@
 # The pass/fail suite (ctest). Benchmarks live in tests/benchmarks and are not part of it.
 if(SILO_BUILD_ANALYSIS)
   add_subdirectory(unit/analysis)
+  add_subdirectory(fuzz)
 endif()
 if(SILO_BUILD_PLUGIN)
   add_subdirectory(unit/plugin)

@@ -30,6 +30,23 @@ namespace {
 
 using nlohmann::json;
 
+// CLI11 reads "nan" and "inf" into doubles and its ranges let NaN through: every floating-point
+// option is checked by one of these instead.
+CLI::Validator number_check(const std::string &what, bool (*ok)(double)) {
+  return CLI::Validator(
+      [what, ok](std::string &in) -> std::string {
+        double v = 0;
+        if (CLI::detail::lexical_cast(in, v) && std::isfinite(v) && ok(v)) return {};
+        return "Value " + in + " is not " + what;
+      },
+      what);
+}
+const CLI::Validator kFinite = number_check("a finite number", [](double) { return true; });
+const CLI::Validator kPositive =
+    number_check("a finite number > 0", [](double v) { return v > 0; });
+const CLI::Validator kNonNegative =
+    number_check("a finite number >= 0", [](double v) { return v >= 0; });
+
 // Options shared by `run` and `convergence`: how to read the files and find the window.
 struct InputArgs {
   std::vector<std::string> files;
@@ -66,23 +83,31 @@ void add_input_options(CLI::App *app, InputArgs &a) {
       ->capture_default_str();
   app->add_option("--force-sign", a.series.force_sign,
                   "load = sign x force column: 0 = automatic (load positive on average), 1, -1")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({-1, 0, 1}));
   app->add_option("--mass-per-grain", a.series.mass_per_grain,
                   "grain mass in rho d^3 (pi/6 for d = rho = 1)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   app->add_option("--dt", a.dt,
                   "time per step, when time comes from TimeStep (dump: from its "
-                  "timestep when it has no ITEM: TIME)");
-  app->add_option("--t0", a.t0, "exit-opening time (time unit of the input); default: first row");
-  app->add_option("--tmin", a.tmin, "window start (time unit of the input); default: automatic");
-  app->add_option("--tmax", a.tmax, "window end (time unit of the input); default: automatic");
+                  "timestep when it has no ITEM: TIME)")
+      ->check(kPositive);
+  app->add_option("--t0", a.t0, "exit-opening time (time unit of the input); default: first row")
+      ->check(kFinite);
+  app->add_option("--tmin", a.tmin, "window start (time unit of the input); default: automatic")
+      ->check(kFinite);
+  app->add_option("--tmax", a.tmax, "window end (time unit of the input); default: automatic")
+      ->check(kFinite);
   app->add_option("--row", a.row, "vector-mode ave/time files: use this 1-based row");
   app->add_option("--clog-time", a.window.clog_time,
                   "no outflow for this long (time unit) ends the window as a clog")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   app->add_flag("--no-break", a.no_break, "do not end the window where F(t) stops being linear");
   app->add_option("--exit-y", a.exit_y, "dump: exit plane height (length unit)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kFinite);
   app->add_option("--obstacle-type", a.obstacle_types, "dump: atom type(s) of the obstacle");
   app->add_option("--obstacle-ids", a.obstacle_ids, "dump: atom ids of the obstacle");
   app->add_option("--grain-type", a.grain_types,
@@ -90,9 +115,11 @@ void add_input_options(CLI::App *app, InputArgs &a) {
   a.shape_opt = app->add_option("--shape", a.meta.shape,
                                 "obstacle: circle, triangle, itriangle, bar6, bar8, bar10, "
                                 "ellipse1, ellipse2, none (default: the series' title, as "
-                                "in.silo writes it, else none)");
-  a.W_opt = app->add_option("--W", a.meta.W, "exit width (d; default: the title's, else 0)");
-  a.L_opt = app->add_option("--L", a.meta.L, "exit plane to obstacle bottom (d; default: title)");
+                                "in.silo writes it, else unknown: left out of fits)");
+  a.W_opt = app->add_option("--W", a.meta.W, "exit width (d; default: the title's, else 0)")
+                ->check(kPositive);
+  a.L_opt = app->add_option("--L", a.meta.L, "exit plane to obstacle bottom (d; default: title)")
+                ->check(kNonNegative);
   a.seed_opt = app->add_option("--seed", a.meta.seed, "seed of the run (default: title)");
   app->add_flag("-q,--quiet", a.quiet, "no progress lines on stderr");
 }
@@ -145,6 +172,13 @@ csd::RunMeta scene_of(const InputArgs &a, const std::string &file, const std::st
   take(a.W_opt, "W", m.W, a.meta.W, in_title.W);
   take(a.L_opt, "L", m.L, a.meta.L, in_title.L);
   take(a.seed_opt, "seed", m.seed, a.meta.seed, in_title.seed);
+  if (m.shape == csd::kUnknownShape)
+    std::cerr << "csd: warning: " << file
+              << ": no shape: the series' title names none (no 'shape=') and --shape was not "
+                 "given; the run is labelled '"
+              << csd::kUnknownShape
+              << "', which csd fit, beverloo and plot leave out: give --shape (none for a run "
+                 "without obstacle).\n";
   return m;
 }
 
@@ -388,7 +422,8 @@ int cmd_convergence(InputArgs &a, const std::vector<std::string> &logs, std::siz
   }
   // Over several runs of one shape: C_SD at each span fraction.
   std::vector<json> csd_rows;
-  if (a.files.size() > 1 && shapes.size() == 1 && *shapes.begin() != "none") {
+  if (a.files.size() > 1 && shapes.size() == 1 && *shapes.begin() != "none" &&
+      *shapes.begin() != csd::kUnknownShape) {
     for (std::size_t k = 0; k < all.front().size(); ++k) {
       std::vector<csd::RunRow> rows;
       for (const auto &pts : all)
@@ -543,12 +578,15 @@ int main(int argc, char **argv) {
              "fit of |dF/dt| = g C_SD Q with the errors of both, free-intercept check, residuals");
   fit->add_option("runs", fit_files, "per-run CSV or JSON files")->required();
   fit->add_option("--g", fit_g, "gravity in the input's units (1 in reduced units)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   csd::FitSelection sel;
   const std::string min_grains_help =
       "leave out of the C_SD fit the runs whose steady window discharged fewer grains (runs "
       "that clogged soon after the opening); 0 keeps every run";
-  fit->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
+  fit->add_option("--min-grains", sel.min_window_grains, min_grains_help)
+      ->capture_default_str()
+      ->check(kNonNegative);
   fit->add_flag("--json", fit_json, "JSON: {shape: {csd, csd_err, ...}}");
   fit->add_flag("--csv", fit_csv, "CSV per-shape table");
   fit->add_flag("--markdown", fit_md, "Markdown laid out like the paper's Table I");
@@ -565,8 +603,12 @@ int main(int argc, char **argv) {
   table->add_option("--format", table_format, "markdown, csv or json")->capture_default_str();
   table->add_flag("--si", table_si, "SI units for the per-run table");
   table->add_flag("--shapes", table_shapes, "the per-shape C_SD table instead");
-  table->add_option("--g", table_g, "gravity in the input's units")->capture_default_str();
-  table->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
+  table->add_option("--g", table_g, "gravity in the input's units")
+      ->capture_default_str()
+      ->check(kPositive);
+  table->add_option("--min-grains", sel.min_window_grains, min_grains_help)
+      ->capture_default_str()
+      ->check(kNonNegative);
   table->add_option("-o,--output", table_out, "write to this file instead of stdout");
 
   std::vector<std::string> plot_files;
@@ -579,8 +621,12 @@ int main(int argc, char **argv) {
               "gnuplot");
   plot->add_option("runs", plot_files, "per-run CSV or JSON files")->required();
   plot->add_option("--out", plot_dir, "output directory (must exist)")->capture_default_str();
-  plot->add_option("--g", plot_g, "gravity in the input's units")->capture_default_str();
-  plot->add_option("--min-grains", sel.min_window_grains, min_grains_help)->capture_default_str();
+  plot->add_option("--g", plot_g, "gravity in the input's units")
+      ->capture_default_str()
+      ->check(kPositive);
+  plot->add_option("--min-grains", sel.min_window_grains, min_grains_help)
+      ->capture_default_str()
+      ->check(kNonNegative);
   plot->add_flag("--no-gnuplot", plot_nognu, "write data and scripts only");
 
   std::vector<std::string> bev_files;
@@ -610,12 +656,16 @@ int main(int argc, char **argv) {
   conv->add_option("--log", conv_logs, "log.lammps of the run (one, or one per file)");
   conv->add_option("--log-run", conv_log_run,
                    "0-based index of the log's run that is the discharge (default: the last)");
-  conv->add_option("--steps", conv_steps, "number of spans")->capture_default_str();
+  conv->add_option("--steps", conv_steps, "number of spans")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, csd::kMaxSpans));
   conv->add_flag("--json", conv_json, "JSON output");
   conv->add_flag("--csv", conv_csv, "CSV output");
   conv->add_option("--plot", conv_plot, "write the error-vs-span figure into this directory");
   conv->add_flag("--no-gnuplot", conv_nognu, "write data and scripts only");
-  conv->add_option("--g", conv_g, "gravity in the input's units")->capture_default_str();
+  conv->add_option("--g", conv_g, "gravity in the input's units")
+      ->capture_default_str()
+      ->check(kPositive);
   conv->add_option("-o,--output", conv_out, "write to this file instead of stdout");
 
   csd::ContactInput st;
@@ -627,18 +677,26 @@ int main(int argc, char **argv) {
                    "gran/hertz/history contacts, without running LAMMPS (input's units). Exit "
                    "status 3 when --dt exceeds the hard limit");
   stab->add_option("--model", st_model, "hooke or hertz")->capture_default_str();
-  stab->add_option("--kn", st.kn, "normal stiffness kn")->required();
-  stab->add_option("--gamma-n", st.gamma_n, "normal damping gamma_n (1/time)")->required();
-  stab->add_option("--dt", st_dt, "time step to check");
+  stab->add_option("--kn", st.kn, "normal stiffness kn")->required()->check(kPositive);
+  stab->add_option("--gamma-n", st.gamma_n, "normal damping gamma_n (1/time)")
+      ->required()
+      ->check(kNonNegative);
+  stab->add_option("--dt", st_dt, "time step to check")->check(kPositive);
   stab->add_option("--v", st.v, "normal impact speed (Hertz; sqrt(g d) in reduced units)")
-      ->capture_default_str();
-  stab->add_option("--mass", st.mass, "grain mass (pi/6)")->capture_default_str();
-  stab->add_option("--radius", st.radius, "grain radius (1/2)")->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
+  stab->add_option("--mass", st.mass, "grain mass (pi/6)")->capture_default_str()->check(kPositive);
+  stab->add_option("--radius", st.radius, "grain radius (1/2)")
+      ->capture_default_str()
+      ->check(kPositive);
   stab->add_option("--partner", st_partner, "grain, frozen (frozen grain) or wall")
       ->capture_default_str();
-  stab->add_option("--warn-divisor", st.warn_divisor, "dt_max = t_c / this")->capture_default_str();
+  stab->add_option("--warn-divisor", st.warn_divisor, "dt_max = t_c / this")
+      ->capture_default_str()
+      ->check(kPositive);
   stab->add_option("--fail-divisor", st.fail_divisor, "hard limit = t_c / this")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kPositive);
   stab->add_flag("--json", st_json, "JSON output (contact_time, dt_max, ...)");
 
   std::vector<std::string> prof_files, prof_labels;
@@ -656,17 +714,24 @@ int main(int argc, char **argv) {
               "normalised by the centre values, against Janda et al. 2012: v/v0 = "
               "sqrt(1-(2x/W)^2), phi/phi0 = (1-(2x/W)^2)^(1/nu), nu fitted");
   ex->add_option("file", ex_file, "fix ave/time file of compute silo/exit's array")->required();
-  ex->add_option("--xexit", ex_xexit, "exit centre")->capture_default_str();
-  ex->add_option("--W", ex_W, "exit width as given to the compute")->capture_default_str();
+  ex->add_option("--xexit", ex_xexit, "exit centre")->capture_default_str()->check(kFinite);
+  ex->add_option("--W", ex_W, "exit width as given to the compute")
+      ->capture_default_str()
+      ->check(kPositive);
   for (auto *c : {prof, ex}) {
-    c->add_option("--from", prof_from, "first output step averaged");
-    c->add_option("--to", prof_to, "last output step averaged");
+    c->add_option("--from", prof_from, "first output step averaged")->check(kFinite);
+    c->add_option("--to", prof_to, "last output step averaged")->check(kFinite);
     c->add_flag("--csv", prof_csv, "CSV instead of Markdown");
     c->add_option("--plot", prof_plot, "write the figure into this directory");
     c->add_flag("--no-gnuplot", prof_nognu, "write data and scripts only");
   }
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    // --help is not an error; every bad argument exits with 2, as the library's InputError
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (*run)
       return cmd_run(run_args, run_json, run_csv, run_md, run_si, run_plot, run_nognu, run_out);

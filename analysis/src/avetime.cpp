@@ -3,6 +3,7 @@
 #include "csd/errors.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace csd {
 
@@ -81,6 +82,7 @@ AveTimeFile read_avetime(const std::string &path, Progress progress) {
   std::size_t rows_left = 0; // vector mode: rows still expected for the current step
   double step = 0;
   while (in.next(line)) {
+    in.require_terminated();
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos) continue;
     if (line[first] == '#') {
@@ -119,8 +121,7 @@ AveTimeFile read_avetime(const std::string &path, Progress progress) {
       t.values.insert(t.values.end(), nums.begin(), nums.end());
       t.lines.push_back(in.line_number());
     } else if (rows_left == 0) {
-      if (nums.size() != 2 || nums[1] < 1 ||
-          nums[1] != static_cast<double>(static_cast<std::size_t>(nums[1])))
+      if (nums.size() != 2 || nums[1] < 1 || nums[1] > kMaxCount || nums[1] != std::floor(nums[1]))
         throw ParseError(path, in.line_number(),
                          "expected a vector-mode step line 'TimeStep Number-of-rows' (two "
                          "numbers, the second a positive integer); the file is corrupt here.");
@@ -160,8 +161,10 @@ Table merge_blocks(const AveTimeFile &file) {
     std::size_t skip = 0;
     const std::size_t nc = out.columns.size();
     const double last_step = out.at(out.rows() - 1, 0);
-    while (skip < t.rows() && t.at(skip, 0) == last_step)
+    while (skip < t.rows() && t.at(skip, 0) == last_step) {
+      check_repeat(out, out.rows() - 1, t, skip, file.path);
       ++skip;
+    }
     out.values.insert(out.values.end(), t.values.begin() + static_cast<std::ptrdiff_t>(skip * nc),
                       t.values.end());
     out.lines.insert(out.lines.end(), t.lines.begin() + static_cast<std::ptrdiff_t>(skip),

@@ -9,7 +9,9 @@ namespace csd {
 
 std::vector<SpanPoint> convergence(const Series &s, const Window &full, const RunMeta &meta,
                                    std::size_t steps, std::optional<double> wall_per_time) {
-  if (steps == 0) throw InputError("--steps must be at least 1.");
+  if (steps == 0 || steps > kMaxSpans)
+    throw InputError("--steps must be 1 to " + std::to_string(kMaxSpans) + ", not " +
+                     std::to_string(steps) + ".");
   std::vector<SpanPoint> out;
   const double t_start = s.t[full.begin];
   const double total = full.tmax - t_start;

@@ -1,8 +1,8 @@
 #include "csd/csdfit.h"
 
 #include "csd/errors.h"
+#include "csd/gsl_guard.h"
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
 #include <cmath>
@@ -76,9 +76,12 @@ OriginFit fit_through_origin(const std::vector<XYPoint> &p) {
   if (dchi2(lo, &params) * dchi2(hi, &params) <= 0) {
     std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
         gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-    gsl_root_fsolver_set(s.get(), &fn, lo, hi);
+    const GslStatusScope gsl;
+    const char *what = "The through-origin C_SD fit (Brent root of dS/dC)";
+    const char *advice = "check the runs' Q, dF/dt and errors for absurd values.";
+    check_gsl(gsl_root_fsolver_set(s.get(), &fn, lo, hi), what, advice);
     for (int it = 0; it < 200; ++it) {
-      gsl_root_fsolver_iterate(s.get());
+      check_gsl(gsl_root_fsolver_iterate(s.get()), what, advice);
       c = gsl_root_fsolver_root(s.get());
       if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s.get()),
                                  gsl_root_fsolver_x_upper(s.get()), 0, 1e-14) == GSL_SUCCESS)
@@ -183,6 +186,11 @@ std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g,
     f.shape = shape;
     std::vector<XYPoint> pts;
     for (const RunRow *r : groups[shape]) {
+      if (shape == kUnknownShape) {
+        f.excluded.push_back({r->source, "its shape is unknown (the series' title names none): "
+                                         "rerun `csd run` with --shape"});
+        continue;
+      }
       const double grains = r->Q * (r->tmax - r->tmin);
       if (grains < sel.min_window_grains) {
         std::ostringstream why;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <sstream>
 #include <unordered_set>
 
 namespace csd {
@@ -22,6 +24,7 @@ std::string_view expect_line(LineReader &in, const char *what) {
                      std::string("the file ends where ") + what +
                          " was expected; the dump is truncated (interrupted run?): delete the "
                          "last frame or rerun.");
+  in.require_terminated();
   return line;
 }
 
@@ -35,6 +38,40 @@ double one_number(LineReader &in, const char *what) {
   return v[0];
 }
 
+// Whether a (type) value read from the dump is one of the listed integers.
+bool listed(const std::vector<int> &list, double value) {
+  return std::any_of(list.begin(), list.end(),
+                     [&](int v) { return static_cast<double>(v) == value; });
+}
+
+// Whether v is an integer that a long holds (the dump's ids are; a corrupt file's may not be).
+bool is_long(double v) {
+  return v == std::floor(v) && std::fabs(v) < 9.2e18;
+}
+
+std::string obstacle_spec(const DumpSeriesOptions &opt, std::size_t nids) {
+  std::string s;
+  for (int t : opt.obstacle_types)
+    s += (s.empty() ? "--obstacle-type " : " ") + std::to_string(t);
+  if (nids > 0) s += (s.empty() ? "" : ", or ") + std::to_string(nids) + " ids of --obstacle-ids";
+  return s;
+}
+
+// The distinct atom types of a frame, for a message.
+std::string types_in(const DumpFrame &f, std::size_t ctype) {
+  std::set<double> types;
+  for (std::size_t a = 0; a < f.natoms && types.size() <= 20; ++a)
+    types.insert(f.at(a, ctype));
+  if (types.empty()) return "none (the frame has no atoms)";
+  std::ostringstream o;
+  const char *sep = "";
+  for (double t : types) {
+    o << sep << t;
+    sep = ", ";
+  }
+  return o.str();
+}
+
 } // namespace
 
 void read_dump(const std::string &path, const std::function<void(const DumpFrame &)> &on_frame,
@@ -46,6 +83,7 @@ void read_dump(const std::string &path, const std::function<void(const DumpFrame
   std::size_t frames = 0;
   bool have = in.next(line);
   while (have) {
+    in.require_terminated();
     if (line.find_first_not_of(" \t") == std::string_view::npos) {
       have = in.next(line);
       continue;
@@ -69,7 +107,7 @@ void read_dump(const std::string &path, const std::function<void(const DumpFrame
         f.time = one_number(in, "the time");
       } else if (starts_with(item, "ITEM: NUMBER OF ATOMS")) {
         const double n = one_number(in, "the number of atoms");
-        if (n < 0 || n != std::floor(n))
+        if (n < 0 || n != std::floor(n) || n > kMaxCount)
           throw ParseError(path, in.line_number(), "the number of atoms is not a count.");
         f.natoms = static_cast<std::size_t>(n);
       } else if (starts_with(item, "ITEM: BOX BOUNDS")) {
@@ -93,7 +131,8 @@ void read_dump(const std::string &path, const std::function<void(const DumpFrame
         break;
       } else {
         throw ParseError(path, in.line_number(),
-                         "unexpected line '" + item + "' in a frame header; the dump is corrupt.");
+                         "unexpected line " + quote_text(item) +
+                             " in a frame header; the dump is corrupt.");
       }
     }
     if (!have_step)
@@ -103,7 +142,9 @@ void read_dump(const std::string &path, const std::function<void(const DumpFrame
       throw ParseError(path, in.line_number(),
                        "'ITEM: ATOMS' names no columns; use dump custom "
                        "with the columns you need (id type x y fx fy).");
-    f.values.resize(f.natoms * nc);
+    // Grown line by line, not sized from the header's count: a corrupt count must end in an
+    // error at the end of the file, not in an allocation of petabytes.
+    f.values.clear();
     for (std::size_t a = 0; a < f.natoms; ++a) {
       parse_numbers(expect_line(in, "an atom line"), nums, path, in.line_number());
       if (nums.size() != nc)
@@ -111,7 +152,7 @@ void read_dump(const std::string &path, const std::function<void(const DumpFrame
                          "the atom line has " + std::to_string(nums.size()) + " numbers but the " +
                              "ATOMS header names " + std::to_string(nc) +
                              " columns; the dump is truncated or corrupt: delete this frame.");
-      std::copy(nums.begin(), nums.end(), f.values.begin() + static_cast<std::ptrdiff_t>(a * nc));
+      f.values.insert(f.values.end(), nums.begin(), nums.end());
     }
     on_frame(f);
     ++frames;
@@ -166,24 +207,30 @@ Table dump_series(const std::vector<std::string> &paths, const DumpSeriesOptions
                              "dump_modify time yes.");
           }
           long above = 0;
+          std::size_t obstacle_atoms = 0;
           double fx = 0, fy = 0;
           for (std::size_t a = 0; a < f.natoms; ++a) {
-            const int type = static_cast<int>(f.at(a, ctype));
-            const bool obstacle = std::find(opt.obstacle_types.begin(), opt.obstacle_types.end(),
-                                            type) != opt.obstacle_types.end() ||
-                                  (!ids.empty() && ids.count(static_cast<long>(f.at(a, cid))) > 0);
+            const double type = f.at(a, ctype);
+            const bool obstacle = listed(opt.obstacle_types, type) ||
+                                  (!ids.empty() && is_long(f.at(a, cid)) &&
+                                   ids.count(static_cast<long>(f.at(a, cid))) > 0);
             if (obstacle) {
+              ++obstacle_atoms;
               if (have_force) {
                 fx += f.at(a, cfx);
                 fy += f.at(a, cfy);
               }
               continue;
             }
-            const bool grain = opt.grain_types.empty() ||
-                               std::find(opt.grain_types.begin(), opt.grain_types.end(), type) !=
-                                   opt.grain_types.end();
+            const bool grain = opt.grain_types.empty() || listed(opt.grain_types, type);
             if (grain && f.at(a, cy) >= opt.exit_y) ++above;
           }
+          // Without its atoms the obstacle's force would be a flat 0 and dF/dt = 0 +- 0.
+          if (obstacle_atoms == 0)
+            throw ParseError(path, f.line,
+                             "the frame holds no atom of the obstacle (" +
+                                 obstacle_spec(opt, ids.size()) + "); the dump's atom types are " +
+                                 types_in(f, ctype) + ": check --obstacle-type / --obstacle-ids.");
           if (initial_above < 0) initial_above = above;
           out.values.push_back(time);
           out.values.push_back(static_cast<double>(initial_above - above));

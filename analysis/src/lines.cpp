@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <iomanip>
+#include <sstream>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -43,6 +45,17 @@ struct LineReader::Source {
         throw ParseError(path, 0,
                          std::string("the gzip stream is corrupt (") + msg +
                              "); check the file with `gzip -t` or regenerate it.");
+      }
+      if (got == 0) {
+        // zlib reports a stream cut short (no end-of-stream block or no CRC/size trailer) only
+        // as a soft error at the end, and would hand out the data as if complete.
+        int err = 0;
+        gzerror(gz, &err);
+        if (err == Z_BUF_ERROR)
+          throw ParseError(path, 0,
+                           "the gzip stream ends early (no end-of-data trailer): the file is "
+                           "truncated (an interrupted copy or run?); check it with `gzip -t`, "
+                           "and recompress or regenerate it.");
       }
       done = static_cast<std::uint64_t>(gzoffset(gz));
     } else {
@@ -112,12 +125,21 @@ bool LineReader::next(std::string_view &line) {
       if (begin_ == end_) return false;
       line = std::string_view(buf_.data() + begin_, end_ - begin_); // last line without '\n'
       begin_ = end_;
+      unterminated_ = true;
       break;
     }
   }
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   ++line_no_;
   return true;
+}
+
+void LineReader::require_terminated() const {
+  if (unterminated_)
+    throw ParseError(path_, line_no_,
+                     "the file ends inside this line (no end of line): it was cut while being "
+                     "written (a run still going, or killed); wait for the run to end, or "
+                     "delete the partial line.");
 }
 
 std::size_t split_blanks(std::string_view line, std::string_view *out, std::size_t max) {
@@ -139,10 +161,16 @@ std::size_t split_blanks(std::string_view line, std::string_view *out, std::size
 namespace {
 [[noreturn]] void bad_number(std::string_view token, const std::string &file, std::size_t line,
                              std::size_t column, bool non_finite) {
+  if (token.find('\0') != std::string_view::npos)
+    throw ParseError(file, line,
+                     "column " + std::to_string(column) + " holds a NUL byte (" +
+                         quote_text(token) +
+                         "); the file is corrupt (a crash or a full disk while it was written?): "
+                         "delete the line and those after it, or rerun.");
   const std::string what = non_finite ? "is not finite" : "is not a number";
   throw ParseError(file, line,
-                   "column " + std::to_string(column) + " holds '" + std::string(token) +
-                       "', which " + what +
+                   "column " + std::to_string(column) + " holds " + quote_text(token) + ", which " +
+                       what +
                        (non_finite ? "; the simulation produced NaN/Inf (check the time step "
                                      "with `csd stability`) or the output is corrupt."
                                    : "; the line is truncated or not LAMMPS output: repair or "
@@ -162,6 +190,22 @@ double parse_number(std::string_view token, const std::string &file, std::size_t
     bad_number(token, file, line, column, false);
   }
   if (!std::isfinite(v)) bad_number(token, file, line, column, true);
+  return v;
+}
+
+long parse_integer(std::string_view token, const std::string &file, std::size_t line,
+                   std::size_t column) {
+  const char *b = token.data();
+  const char *e = b + token.size();
+  if (b != e && *b == '+') ++b;
+  long v = 0;
+  const auto res = std::from_chars(b, e, v);
+  if (res.ec != std::errc() || res.ptr != e)
+    throw ParseError(file, line,
+                     "column " + std::to_string(column) + " holds " + quote_text(token) +
+                         ", which is not an integer" +
+                         (res.ec == std::errc::result_out_of_range ? " in range" : "") +
+                         "; repair the line or regenerate the file.");
   return v;
 }
 
@@ -204,6 +248,21 @@ void advise_huge_pages(void *p, std::size_t bytes) {
   (void)p;
   (void)bytes;
 #endif
+}
+
+void check_repeat(const Table &first, std::size_t first_row, const Table &repeat,
+                  std::size_t repeat_row, const std::string &path) {
+  for (std::size_t c = 0; c < first.columns.size(); ++c) {
+    const double a = first.at(first_row, c), b = repeat.at(repeat_row, c);
+    if (std::fabs(a - b) <= kRepeatTolerance * std::max(std::fabs(a), std::fabs(b))) continue;
+    std::ostringstream o;
+    o << std::setprecision(12) << "this row repeats the output step of line "
+      << first.lines[first_row] << " (" << first.columns[0] << " " << first.at(first_row, 0)
+      << ") with other values (" << first.columns[c] << ": " << b << " here, " << a
+      << " there): two runs share the step (a rerun appended to the file, or a restart from an "
+         "earlier step?); keep the rows of one run only.";
+    throw ParseError(path, repeat.lines[repeat_row], o.str());
+  }
 }
 
 std::vector<double> Table::column(std::size_t col) const {

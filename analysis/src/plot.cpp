@@ -99,7 +99,8 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
   for (const auto &r : runs) {
     if (r.meta.shape == "none")
       qno[r.meta.W].push_back(r.Q_mass());
-    else if (r.Q * (r.tmax - r.tmin) >= sel.min_window_grains) // as the C_SD fit: no early clogs
+    else if (r.meta.shape != kUnknownShape && // as the C_SD fit: no unknown shape, no early clogs
+             r.Q * (r.tmax - r.tmin) >= sel.min_window_grains)
       by[r.meta.shape][r.meta.W].push_back(&r);
   }
   std::vector<std::string> files;

@@ -3,20 +3,21 @@
 #include "csd/errors.h"
 
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 namespace csd {
 
 void check_shape(const std::string &shape) {
   // the paper's shapes, none, and those the scenes add beyond the paper
-  static const std::array<const char *, 13> names = {
-      "circle",   "triangle", "itriangle", "bar6",  "bar8",   "bar10",  "ellipse1",
-      "ellipse2", "none",     "bar4",      "bar12", "square", "diamond"};
+  static const std::array<const char *, 14> names = {
+      "circle",   "triangle", "itriangle", "bar6",  "bar8",   "bar10",   "ellipse1",
+      "ellipse2", "none",     "bar4",      "bar12", "square", "diamond", kUnknownShape};
   for (const char *n : names)
     if (shape == n) return;
-  throw InputError("Unknown shape '" + shape +
-                   "'; use one of circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, "
+  throw InputError("Unknown shape " + quote_text(shape) +
+                   "; use one of circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, "
                    "ellipse2, none (the paper's) or bar4, bar12, square, diamond.");
 }
 
@@ -24,7 +25,9 @@ std::optional<double> bar_width(const std::string &shape) {
   if (shape.size() < 4 || shape.compare(0, 3, "bar") != 0) return std::nullopt;
   const std::string n = shape.substr(3);
   if (n.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-  return std::stod(n);
+  double w = 0;
+  std::from_chars(n.data(), n.data() + n.size(), w); // digits only: a number (or out of range)
+  return w;
 }
 
 RunMeta meta_from_title(const std::string &title, RunMeta m) {
@@ -36,17 +39,31 @@ RunMeta meta_from_title(const std::string &title, RunMeta m) {
     const auto eq = tok.find('=');
     if (eq == std::string::npos) continue;
     const std::string key = tok.substr(0, eq), value = tok.substr(eq + 1);
-    try {
-      if (key == "shape") m.shape = value;
-      if (key == "W") m.W = std::stod(value);
-      if (key == "L") m.L = std::stod(value);
-      if (key == "seed") m.seed = std::stol(value);
-    } catch (const std::logic_error &) {
-      throw InputError("The scene field " + tok + " in the title '" + title +
-                       "' is not a number; give --" + key + " instead.");
+    const auto bad = [&](const char *what) {
+      return InputError("The scene field " + quote_text(tok) + " in the title " +
+                        quote_text(title, 200) + " is not " + what + "; give --" + key +
+                        " instead.");
+    };
+    double x = 0;
+    const bool number = key != "shape" &&
+                        std::from_chars(value.data(), value.data() + value.size(), x).ptr ==
+                            value.data() + value.size() &&
+                        !value.empty() && std::isfinite(x);
+    if (key == "shape") m.shape = value;
+    if (key == "W" || key == "L") {
+      if (!number || x < 0) throw bad("a length >= 0");
+      (key == "W" ? m.W : m.L) = x;
+    }
+    if (key == "seed") {
+      if (!number || x != std::floor(x) || std::fabs(x) > 9e18) throw bad("an integer");
+      m.seed = static_cast<long>(x);
     }
   }
-  check_shape(m.shape);
+  try {
+    check_shape(m.shape);
+  } catch (const InputError &e) {
+    throw InputError(std::string(e.what()) + " (from the title " + quote_text(title, 200) + ")");
+  }
   return m;
 }
 
@@ -86,6 +103,13 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
   r.has_force = s.has_force;
   r.flow = fit_count(s.t, s.grains, w.begin, w.end);
   if (s.has_force) r.force = fit_line(s.t, s.F, w.begin, w.end);
+  // Values near the double range overflow in the sums: a clear error, never inf or NaN results.
+  for (const LineFit *f : {&r.flow, &r.force})
+    if (!std::isfinite(f->slope) || !std::isfinite(f->slope_err) || !std::isfinite(f->intercept))
+      throw AnalysisError(s.source + ": the fit over t = " + std::to_string(w.tmin) + " .. " +
+                          std::to_string(w.tmax) +
+                          " gives non-finite numbers; the values in the file are too large "
+                          "(or the times too close) for a line fit: check the columns.");
   return r;
 }
 

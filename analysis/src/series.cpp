@@ -45,19 +45,31 @@ Series make_series(const Table &table, const SeriesOptions &opt, const std::stri
   const double scale_t = from_steps ? *opt.dt : 1.0;
   const double t0 = opt.t0 ? *opt.t0 : (table.rows() ? table.at(0, ct) * scale_t : 0.0);
   double prev = -INFINITY;
-  std::size_t prev_line = 0;
+  std::size_t prev_row = 0;
   std::vector<double> raw_f, raw_c;
   for (std::size_t r = 0; r < table.rows(); ++r) {
     const double t = table.at(r, ct) * scale_t;
     if (t < prev)
       throw ParseError(path, table.lines[r],
                        "time goes backwards (" + std::to_string(t) + " after " +
-                           std::to_string(prev) + " at line " + std::to_string(prev_line) +
+                           std::to_string(prev) + " at line " +
+                           std::to_string(table.lines[prev_row]) +
                            "); the file mixes runs that restart the clock: split it, or "
                            "reset_timestep consistently.");
-    if (t == prev) continue; // the same output step written twice at a run boundary
+    if (r > 0 && table.at(r, cc) < table.at(prev_row, cc))
+      throw ParseError(path, table.lines[r],
+                       "the cumulative count (column " + table.columns[cc] + ") decreases from " +
+                           std::to_string(table.at(prev_row, cc)) + " at line " +
+                           std::to_string(table.lines[prev_row]) + " to " +
+                           std::to_string(table.at(r, cc)) +
+                           "; discharged grains are never given back: the file mixes runs, the "
+                           "column is not a cumulative count (--count/--mass), or it is corrupt.");
+    if (t == prev) { // the same output step written twice at a run boundary
+      check_repeat(table, prev_row, table, r, path);
+      continue;
+    }
     prev = t;
-    prev_line = table.lines[r];
+    prev_row = r;
     if (t < t0) continue;
     s.t.push_back(t);
     raw_c.push_back(table.at(r, cc));

@@ -149,7 +149,11 @@ RunRow row_from_json(const json &j, const std::string &path) {
                      std::string("a run record lacks a field or has a wrong type (") + e.what() +
                          "); give files written by `csd run --json` or `--csv`.");
   }
-  check_shape(r.meta.shape);
+  try {
+    check_shape(r.meta.shape);
+  } catch (const InputError &e) {
+    throw ParseError(path, 0, e.what());
+  }
   return r;
 }
 
@@ -306,10 +310,19 @@ std::vector<RunRow> read_runs(const std::string &path) {
       if (f[i].empty()) continue;
       if (k == "source" || k == "shape" || k.find("reason") != std::string::npos) {
         j[k] = f[i];
+        try { // a text field goes into JSON output later: it must be valid UTF-8 now
+          (void)j[k].dump();
+        } catch (const json::type_error &) {
+          throw ParseError(path, lineno,
+                           "field " + std::to_string(i + 1) + " (" + k + ") holds " +
+                               quote_text(f[i]) +
+                               ", which is not UTF-8 text; the table is corrupt: repair it or "
+                               "rerun `csd run --csv`.");
+        }
       } else if (k == "has_force" || k == "reliable" || k == "clogged") {
         j[k] = f[i] == "1";
       } else if (k == "seed" || k == "n") {
-        j[k] = std::stol(f[i]);
+        j[k] = parse_integer(f[i], path, lineno, i + 1);
       } else {
         j[k] = parse_number(f[i], path, lineno, i + 1);
       }

@@ -18,7 +18,13 @@ struct SpanPoint {
   RunRow run;                // the fits over that span
 };
 
+// The most spans convergence() computes: each is a full fit of up to the whole window (about
+// 0.1 s for 10^5 points), and the errors of neighbouring spans are so correlated that more
+// than this many add nothing to the figure.
+constexpr std::size_t kMaxSpans = 100;
+
 // Spans k/steps of the full window, k = 1..steps, skipping those with fewer than 3 points.
+// Throws InputError for steps = 0 or above kMaxSpans.
 std::vector<SpanPoint> convergence(const Series &s, const Window &full, const RunMeta &meta,
                                    std::size_t steps, std::optional<double> wall_per_time);
 

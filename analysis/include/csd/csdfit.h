@@ -62,7 +62,8 @@ struct FitSelection {
   double min_window_grains = 200; // Q (grains per time unit) * window length, at least
 };
 
-// Groups runs by shape (runs without a force or with shape "none" are skipped), leaves out the
+// Groups runs by shape (runs without a force or with shape "none" are skipped; those of shape
+// kUnknownShape are listed as left out), leaves out the
 // runs `sel` refuses, and fits each group with runs left; x = g Q_mass, y = |dF/dt|, so with
 // reduced units g = 1. A shape whose runs were all left out has no fit (origin.ndof = 0,
 // sources empty) but keeps its excluded list.

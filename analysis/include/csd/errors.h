@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace csd {
 
@@ -33,10 +34,26 @@ class AnalysisError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A GSL routine reported an error status (see gsl_guard.h): the numbers given to it cannot be
+// handled (a stiff or singular problem, an iteration that did not converge).
+class NumericalError : public AnalysisError {
+ public:
+  NumericalError(const std::string &message, int status);
+  int status() const { return status_; } // the GSL error code (gsl_errno.h)
+
+ private:
+  int status_;
+};
+
 // An external program (gnuplot) is missing or failed.
 class ToolError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Text from a file, quoted for a message: bytes that would not print (NUL, other control
+// characters, bytes >= 0x80) as \xHH, so that a NUL cannot end the message early and binary
+// junk cannot garble the terminal; longer than max_chars is cut with "...".
+std::string quote_text(std::string_view text, std::size_t max_chars = 60);
 
 } // namespace csd

@@ -29,6 +29,12 @@ class LineReader {
   bool next(std::string_view &line);
   // 1-based number of the line last returned.
   std::size_t line_number() const { return line_no_; }
+  // Whether the line last returned ended the file without a '\n'. LAMMPS ends every line it
+  // writes: such a line was cut while being written (a run still going, or killed).
+  bool unterminated() const { return unterminated_; }
+  // Throws ParseError for an unterminated line: a cut line can still parse, with its last
+  // number shortened ("1.2345" read as "1.2"), so the series readers refuse it.
+  void require_terminated() const;
   const std::string &path() const { return path_; }
   // Size of an uncompressed file in bytes, 0 for gzip (unknown until read): lets readers
   // reserve their tables once instead of growing them by copies.
@@ -43,6 +49,7 @@ class LineReader {
   std::vector<char> buf_;
   std::size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
+  bool unterminated_ = false;
   std::size_t line_no_ = 0;
   std::uint64_t next_report_ = 0;
 };
@@ -55,6 +62,14 @@ std::size_t split_blanks(std::string_view line, std::string_view *out, std::size
 // column when the token is not a number or is NaN/Inf.
 double parse_number(std::string_view token, const std::string &file, std::size_t line,
                     std::size_t column);
+
+// The largest count (atoms, rows) a file may announce: every integer up to it is exact as a
+// double, and converting a larger number to an integer type would be undefined.
+constexpr double kMaxCount = 9007199254740992.0; // 2^53
+
+// Parses one token as an integer (a seed, a count), with the same kind of ParseError.
+long parse_integer(std::string_view token, const std::string &file, std::size_t line,
+                   std::size_t column);
 
 // Parses all blank-separated numbers of `line` into `out` (cleared first), with the same errors
 // as parse_number. This is the hot loop of every reader.
@@ -82,5 +97,15 @@ struct Table {
   // Like find() but returns columns.size() when absent.
   std::size_t find_name(const std::string &name) const;
 };
+
+// A row that repeats the output step of an earlier one (a fix redefined at the start of the next
+// run writes the step the previous run ended with once more) must hold the same values, to
+// kRepeatTolerance relative (the last digit of LAMMPS's default "%g" output, 6 digits); the
+// repeat is then dropped. Different values mean two runs share the step (a rerun appended to the
+// file, a restart from an earlier step): throws ParseError at the repeat's line naming both
+// lines and the first column that differs.
+constexpr double kRepeatTolerance = 1e-5;
+void check_repeat(const Table &first, std::size_t first_row, const Table &repeat,
+                  std::size_t repeat_row, const std::string &path);
 
 } // namespace csd

@@ -12,10 +12,14 @@
 
 namespace csd {
 
+// The shape of a run whose series' title names none and for which --shape was not given. Never
+// taken for "none" (no obstacle): csd fit, beverloo and plot leave such runs out.
+constexpr const char *kUnknownShape = "unknown";
+
 // Scene parameters of a run, as given on the command line (or read back from a table).
 struct RunMeta {
-  std::string shape =
-      "none";   // circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, ellipse2, none
+  // circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, ellipse2, none (no obstacle), ...
+  std::string shape = kUnknownShape;
   double W = 0; // exit width, d
   double L = 0; // exit plane to the obstacle's lowest point, d
   long seed = 0;

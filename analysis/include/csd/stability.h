@@ -38,6 +38,13 @@ enum class Partner { Grain, FrozenGrain, Wall };
 constexpr double kDtWarnDivisor = 50;
 constexpr double kDtFailDivisor = 15;
 
+// The Hertz damping as a number: gamma_n sqrt(R_eff delta_max) t_c (largest dashpot rate times
+// the undamped contact time). Above kMaxHertzDamping contact() refuses the input: grains then
+// do not rebound (kn = 2e5, v = 1: e = 0.068 at 7.6, 4e-4 at 23, 9e-7 at 76) and the damped
+// contact equation becomes too stiff for the explicit integrator (0.4 s at 76, 4 s at 760,
+// minutes for --gamma-n 1e12 before this cap).
+constexpr double kMaxHertzDamping = 100;
+
 struct ContactInput {
   ContactModel model = ContactModel::Hertz;
   double kn = 2e5;    // normal stiffness (force/length for Hooke, force/length^2 for Hertz)
@@ -62,9 +69,13 @@ struct ContactResult {
   double dt_hard = 0;     // min(t_c / fail_divisor, dt_damping): beyond this, refuse
 };
 
-// Throws InputError for non-positive kn, mass, radius or v, negative damping, or an overdamped
-// Hooke contact (no rebound: (gamma_n/2)^2 >= kn/meff).
+// Throws InputError for non-positive or non-finite kn, mass, radius or v, negative damping, an
+// overdamped Hooke contact (no rebound: (gamma_n/2)^2 >= kn/meff) or a Hertz damping number
+// above kMaxHertzDamping; NumericalError when the collision integration fails.
 ContactResult contact(const ContactInput &in);
+
+// gamma_n sqrt(R_eff delta_max) t_c for r's meff, R_eff, delta_max and undamped contact time.
+double hertz_damping_number(double gamma_n, const ContactResult &r);
 
 // Classifies a time step: "ok", "warn" (dt > dt_max) or "fail" (dt > dt_hard).
 std::string classify_dt(const ContactResult &r, double dt);

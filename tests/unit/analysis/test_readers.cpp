@@ -239,8 +239,8 @@ TEST(Dump, TruncatedFrame) {
 }
 
 TEST(Dump, NeedsTimeAndObstacle) {
-  TempFile tf("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff pp\n0 1\n0 1\n0 "
-              "1\nITEM: ATOMS id type x y fx fy\n1 1 0 0 0 0\n");
+  TempFile tf("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n0 1\n0 1\n0 "
+              "1\nITEM: ATOMS id type x y fx fy\n1 1 0 0 0 0\n2 3 0 1 0 0\n");
   csd::DumpSeriesOptions o;
   expect_error<csd::InputError>([&] { csd::dump_series({tf.path()}, o); }, {"--obstacle-type"});
   o.obstacle_types = {3};

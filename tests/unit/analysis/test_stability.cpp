@@ -128,8 +128,9 @@ TEST(Stability, DampingLimit) {
   EXPECT_DOUBLE_EQ(hertz.dt_damping, 2.0 / (1e4 * std::sqrt(hertz.reff * hertz.delta_max)));
   EXPECT_DOUBLE_EQ(hertz.dt_hard, // the contact time binds
                    std::min(hertz.contact_time, hertz.contact_time_undamped) / csd::kDtFailDivisor);
-  in.kn = 1e3; // very soft and heavily damped: now the dashpot binds
-  in.gamma_n = 3e4;
+  // very soft and heavily damped (damping number 60, below the cap of 100): the dashpot binds
+  in.kn = 1e3;
+  in.gamma_n = 3.3e3;
   const auto soft = csd::contact(in);
   EXPECT_DOUBLE_EQ(soft.dt_hard, soft.dt_damping);
   EXPECT_DOUBLE_EQ(soft.dt_max, soft.dt_damping / csd::kDtWarnDivisor);

@@ -182,8 +182,8 @@ TEST(Table, BadTables) {
   expect_error<csd::ParseError>([&] { csd::read_runs(no_q.path()); }, {"lacks a field"});
   TempFile bad_shape("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,hexagon,1,2,3,1,1,1\n",
                      ".csv");
-  expect_error<csd::InputError>([&] { csd::read_runs(bad_shape.path()); },
-                                {"Unknown shape 'hexagon'"});
+  expect_error<csd::ParseError>([&] { csd::read_runs(bad_shape.path()); },
+                                {bad_shape.path() + ":2: ", "Unknown shape 'hexagon'"});
   TempFile nan("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,nan,1,1,1\n", ".csv");
   expect_error<csd::ParseError>([&] { csd::read_runs(nan.path()); }, {":2:", "not finite"});
 }
