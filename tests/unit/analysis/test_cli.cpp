@@ -1,12 +1,16 @@
 // The csd binary as a user runs it: JSON on stdout, messages on stderr, exit status.
+#include "csd/table.h"
 #include "helpers.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <sys/wait.h>
 
@@ -211,4 +215,88 @@ TEST(Cli, ConvergenceWithLog) {
   // with the span, and the error of dF/dt shrinks.
   EXPECT_GT(pts[3]["wall_seconds"].get<double>(), pts[0]["wall_seconds"].get<double>());
   EXPECT_LT(pts[3]["dFdt_err"].get<double>(), pts[0]["dFdt_err"].get<double>());
+}
+
+// Issue 17: every option value csd cannot use is refused by the parser with exit status 2 and a
+// message naming the option, before any file is read.
+TEST(Cli, OptionValuesAreValidated) {
+  const std::string run = "run " + data("series.txt") + " ";
+  for (const auto &[args, option] : std::vector<std::pair<std::string, std::string>>{
+           {run + "--force-sign 5", "--force-sign"},
+           {run + "--clog-time 0", "--clog-time"},
+           {run + "--clog-time -1", "--clog-time"},
+           {run + "--tmin nan", "--tmin"},
+           {run + "--tmax inf", "--tmax"},
+           {run + "--t0 nan", "--t0"},
+           {run + "--W -3", "--W"},
+           {run + "--W nan", "--W"},
+           {run + "--L -1", "--L"},
+           {run + "--dt 0", "--dt"},
+           {run + "--mass-per-grain nan", "--mass-per-grain"},
+           {"convergence " + data("series.txt") + " --steps 100000", "--steps"},
+           {"convergence " + data("series.txt") + " --steps 0", "--steps"},
+           {"stability --kn 2e5 --gamma-n nan", "--gamma-n"},
+           {"stability --kn inf --gamma-n 1", "--kn"},
+           {"fit " + data("series.txt") + " --g 0", "--g"}}) {
+    const auto r = run_csd(args, true);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(option), std::string::npos) << args << "\n" << r.out;
+  }
+  const auto ok = run_csd(run + "--force-sign -1 --clog-time 2 --json");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+}
+
+TEST(Cli, StiffDampingIsRefusedFast) {
+  const auto r = run_csd("stability --kn 2e5 --gamma-n 1e12", true);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("overdamps the Hertz contact"), std::string::npos) << r.out;
+}
+
+// A series whose title names no shape: a named warning and shape "unknown", which beverloo does
+// not take for a no-obstacle run and fit lists as left out.
+TEST(Cli, RunWithoutShapeIsUnknownNotNone) {
+  const auto r = run_csd("run " + data("series.txt") + " --csv", true);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("csd: warning: " + data("series.txt") + ": no shape"), std::string::npos)
+      << r.out;
+  TempFile csv(run_csd("run " + data("series.txt") + " --csv").out, ".csv");
+  EXPECT_EQ(csd::read_runs(csv.path()).front().meta.shape, csd::kUnknownShape);
+  const auto b = run_csd("beverloo " + csv.path(), true);
+  EXPECT_EQ(b.status, 1);
+  EXPECT_NE(b.out.find("No run with shape \"none\""), std::string::npos) << b.out;
+  const auto f = run_csd("fit " + csv.path(), true);
+  EXPECT_EQ(f.status, 0) << f.out;
+  EXPECT_NE(f.out.find("unknown: left out " + data("series.txt") + ": its shape is unknown"),
+            std::string::npos)
+      << f.out;
+}
+
+TEST(Cli, DumpWithoutTheObstacleTypeIsAnError) {
+  const auto r = run_csd(
+      "run --dump " + data("dump.txt.gz") + " --exit-y 0 --obstacle-type 9 --shape circle", true);
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("csd: error: " + data("dump.txt.gz") +
+                       ":1: the frame holds no atom of the obstacle (--obstacle-type 9)"),
+            std::string::npos)
+      << r.out;
+}
+
+// `csd run` on a series cut inside a line: exit 1 with the file and the cut line; a cut at a
+// line end still gives a result.
+TEST(Cli, RunOnACutSeriesNamesTheCutLine) {
+  std::ifstream in(data("series.txt"));
+  std::string full((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::size_t n : {std::size_t{70}, std::size_t{5000}, std::size_t{120001}}) {
+    const std::string prefix = full.substr(0, n);
+    TempFile tf(prefix);
+    const auto line = std::count(prefix.begin(), prefix.end(), '\n') + 1;
+    const auto r = run_csd("run " + tf.path() + " --shape circle", true);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find("csd: error: " + tf.path() + ":" + std::to_string(line) +
+                         ": the file ends inside this line"),
+              std::string::npos)
+        << r.out;
+  }
+  TempFile whole_lines(full.substr(0, full.find('\n', 120001) + 1));
+  EXPECT_EQ(run_csd("run " + whole_lines.path() + " --shape circle --json").status, 0);
 }
