@@ -74,11 +74,12 @@ OriginFit fit_through_origin(const std::vector<XYPoint> &p) {
   }
   double c = c0;
   if (dchi2(lo, &params) * dchi2(hi, &params) <= 0) {
-    std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
-        gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
     const GslStatusScope gsl;
     const char *what = "The through-origin C_SD fit (Brent root of dS/dC)";
     const char *advice = "check the runs' Q, dF/dt and errors for absurd values.";
+    std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
+        gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
+    if (!s) check_gsl(GSL_ENOMEM, what, "out of memory.");
     check_gsl(gsl_root_fsolver_set(s.get(), &fn, lo, hi), what, advice);
     for (int it = 0; it < 200; ++it) {
       check_gsl(gsl_root_fsolver_iterate(s.get()), what, advice);

@@ -69,7 +69,7 @@ struct LineReader::Source {
 };
 
 LineReader::LineReader(const std::string &path, Progress progress)
-    : src_(std::make_unique<Source>()), path_(path), progress_(std::move(progress)), buf_(kChunk) {
+    : src_(std::make_unique<Source>()), path_(path), progress_(std::move(progress)) {
   src_->fd = ::open(path.c_str(), O_RDONLY);
   if (src_->fd < 0)
     throw ParseError(path, 0,
@@ -85,6 +85,9 @@ LineReader::LineReader(const std::string &path, Progress progress)
     src_->fd = -1; // owned by gz now
     gzbuffer(src_->gz, 1u << 20);
   }
+  // A small plain file in one small buffer (thousands of tables or fuzz inputs a second); the
+  // buffer grows in refill() when a read could fill it.
+  buf_.resize(is_gz ? kChunk : std::min<std::uint64_t>(kChunk, src_->size + 1));
 }
 
 LineReader::~LineReader() = default;
@@ -100,7 +103,7 @@ bool LineReader::refill() {
   if (begin_ > 0 && keep > 0) std::memmove(buf_.data(), buf_.data() + begin_, keep);
   begin_ = 0;
   end_ = keep;
-  if (buf_.size() - end_ < kChunk / 2) buf_.resize(buf_.size() * 2);
+  if (buf_.size() - end_ < std::min(kChunk, buf_.size()) / 2) buf_.resize(buf_.size() * 2);
   const long got = src_->read(buf_.data() + end_, buf_.size() - end_, path_);
   if (got == 0) eof_ = true;
   end_ += static_cast<std::size_t>(got);

@@ -30,7 +30,14 @@ Profile average_profile(const Table &t, double step_min, double step_max, const 
     const double step = t.at(i, cstep);
     if (step < step_min || step > step_max) continue;
     if (step != last_step) ++p.steps, last_step = step;
-    const auto r = static_cast<std::size_t>(t.at(i, crow)) - 1;
+    const double row = t.at(i, crow);
+    // rows are numbered 1..R and each occurs at every step, so R cannot exceed the table's rows
+    if (!(row >= 1 && row <= static_cast<double>(t.rows())) || row != std::floor(row))
+      throw ParseError(path, t.lines[i],
+                       "the Row column holds " + std::to_string(row) +
+                           ", which is not a vector row number from 1 to " +
+                           std::to_string(t.rows()) + "; the file is corrupt.");
+    const auto r = static_cast<std::size_t>(row) - 1;
     if (r >= p.rows.size()) p.rows.resize(r + 1, std::vector<double>(p.columns.size(), 0.0));
     if (r >= count.size()) count.resize(r + 1, 0);
     std::size_t k = 0;

@@ -94,6 +94,12 @@ Series make_series(const Table &table, const SeriesOptions &opt, const std::stri
   s.F.resize(s.t.size());
   for (std::size_t i = 0; i < s.t.size(); ++i) {
     s.grains[i] = (raw_c[i] - raw_c[0]) * per_grain;
+    if (!(s.grains[i] <= kMaxCount) || !std::isfinite(s.t[i]))
+      throw ParseError(path, s.lines[i],
+                       "the row gives " + std::to_string(s.grains[i]) +
+                           " grains at t = " + std::to_string(s.t[i]) +
+                           ", which is not a count of grains at a time; check --count/--mass, "
+                           "--time and --dt.");
     s.M[i] = s.grains[i] * opt.mass_per_grain;
     s.F[i] = s.force_sign * (raw_f[i] - raw_f[0]);
   }

@@ -44,6 +44,7 @@ void hertz_damped(const ContactInput &in, ContactResult &r) {
   std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> drv(
       gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, h0, 1e-12, 1e-12),
       &gsl_odeiv2_driver_free);
+  if (!drv) check_gsl(GSL_ENOMEM, "The Hertz collision integration", "out of memory.");
   // A bounded number of ODE steps per output step: the damping cap above keeps a collision far
   // below it, so hitting it means the numbers are beyond what the integrator can do.
   gsl_odeiv2_driver_set_nmax(drv.get(), 100000);

@@ -112,6 +112,17 @@ const char *kRunColumns[] = {"source",    "shape",    "W",
                              "reliable",  "clogged",  "start_reason",
                              "end_reason"};
 
+// An integer field (seed, n) of a run record, 0 when absent; a JSON number of any kind is read
+// as a double first, since converting one beyond the integer's range would be undefined.
+double integer_field(const json &j, const char *key, double lowest, const std::string &path) {
+  const double v = j.value(key, 0.0);
+  if (v != std::floor(v) || v < lowest || v > kMaxCount)
+    throw ParseError(path, 0,
+                     std::string("the field ") + key + " holds " + fmt(v, 17) +
+                         ", which is not an integer from " + fmt(lowest, 17) + " to 2^53.");
+  return v;
+}
+
 RunRow row_from_json(const json &j, const std::string &path) {
   RunRow r;
   try {
@@ -119,14 +130,14 @@ RunRow row_from_json(const json &j, const std::string &path) {
     r.meta.shape = j.at("shape").get<std::string>();
     r.meta.W = j.value("W", 0.0);
     r.meta.L = j.value("L", 0.0);
-    r.meta.seed = j.value("seed", 0L);
+    r.meta.seed = static_cast<long>(integer_field(j, "seed", -kMaxCount, path));
     if (j.value("units", std::string("reduced")) != "reduced")
       throw ParseError(path, 0,
                        "this result is in SI units; `csd fit` needs the reduced-unit "
                        "output of `csd run` (without --si).");
     r.tmin = j.at("tmin").get<double>();
     r.tmax = j.at("tmax").get<double>();
-    r.n = j.value("n", std::size_t{0});
+    r.n = static_cast<std::size_t>(integer_field(j, "n", 0, path));
     r.mass_per_grain = j.value("mass_per_grain", kGrainMass);
     r.Q = j.at("Q").get<double>();
     r.Q_err = j.at("Q_err").get<double>();

@@ -26,7 +26,9 @@ std::size_t startup_end(const Series &s, std::size_t b, std::size_t e, const Win
                         std::string &reason) {
   const double grains = s.grains[e - 1] - s.grains[b];
   const double span = s.t[e - 1] - s.t[b];
-  const auto nbins = static_cast<std::size_t>(grains / opt.min_grains_per_bin);
+  // at most one bin per sample: more would be empty (only an absurd count asks for them)
+  const auto nbins = static_cast<std::size_t>(
+      std::min(grains / opt.min_grains_per_bin, static_cast<double>(e - b)));
   if (nbins < 4) {
     reason = "start of the data (too little outflow to detect a start-up transient)";
     return b;

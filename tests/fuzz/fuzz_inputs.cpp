@@ -7,6 +7,7 @@
 #include "csd/dump.h"
 #include "csd/errors.h"
 #include "csd/log.h"
+#include "csd/profile.h"
 #include "csd/run.h"
 #include "csd/table.h"
 
@@ -53,11 +54,14 @@ void require_finite(const csd::RunResult &r) {
 }
 
 // `csd run FILE` with the default options (scene from the title, columns f_out[1], f_obs[2]);
-// a vector-mode file as `--row 1`.
+// a vector-mode file as `csd profile FILE` and `csd run FILE --row 1`.
 void avetime(const std::string &path) {
   const csd::AveTimeFile f = csd::read_avetime(path);
   csd::Table t = csd::merge_blocks(f);
-  if (f.blocks.front().mode == csd::AveTimeMode::Vector) t = csd::select_row(t, 1, path);
+  if (f.blocks.front().mode == csd::AveTimeMode::Vector) {
+    csd::average_profile(t, 0, 1e300, path); // `csd profile FILE`
+    t = csd::select_row(t, 1, path);
+  }
   const csd::RunMeta meta = csd::meta_from_title(f.blocks.front().title, {});
   const csd::Series s = csd::make_series(t, {}, path);
   require_finite(csd::analyse_run(s, {}, meta));
