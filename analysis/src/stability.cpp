@@ -7,8 +7,10 @@
 #include <gsl/gsl_sf_gamma.h>
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <memory>
+#include <sstream>
 
 namespace csd {
 
@@ -30,13 +32,16 @@ int hertz_rhs(double, const double y[], double dydt[], void *p) {
 // Integrates one damped Hertz collision; returns (contact time, restitution).
 void hertz_damped(const ContactInput &in, ContactResult &r) {
   const double beta = hertz_damping_number(in.gamma_n, r);
-  if (beta > kMaxHertzDamping)
-    throw InputError("--gamma-n " + std::to_string(in.gamma_n) +
-                     " overdamps the Hertz contact: gamma_n sqrt(R_eff delta_max) t_c = " +
-                     std::to_string(beta) + " exceeds " + std::to_string(kMaxHertzDamping) +
-                     ", where grains hardly rebound and the contact equation is too stiff to "
-                     "integrate; lower --gamma-n below " +
-                     std::to_string(in.gamma_n * kMaxHertzDamping / beta) + ".");
+  if (beta > kMaxHertzDamping) {
+    std::ostringstream o;
+    o << std::setprecision(4) << "--gamma-n " << in.gamma_n
+      << " overdamps the Hertz contact: gamma_n sqrt(R_eff delta_max) t_c = " << beta << " exceeds "
+      << kMaxHertzDamping
+      << ", where grains hardly rebound and the contact equation is too stiff to integrate; "
+         "lower --gamma-n below "
+      << in.gamma_n * kMaxHertzDamping / beta << ".";
+    throw InputError(o.str());
+  }
   HertzParams hp{in.kn, in.gamma_n, r.meff, r.reff};
   gsl_odeiv2_system sys{&hertz_rhs, nullptr, 2, &hp};
   const double h0 = r.contact_time_undamped * 1e-4;
