@@ -290,7 +290,7 @@ std::vector<RunRow> read_runs(const std::string &path) {
     json j;
     try {
       j = json::parse(text);
-    } catch (const json::parse_error &e) {
+    } catch (const json::exception &e) { // parse_error, and out_of_range for 1e3100
       throw ParseError(path, 0, std::string("invalid JSON (") + e.what() + ").");
     }
     const json &list = j.is_array() ? j : (j.contains("runs") ? j.at("runs") : json::array({j}));

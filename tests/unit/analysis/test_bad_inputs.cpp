@@ -217,3 +217,12 @@ TEST(BadInput, GslErrorsBecomeTypedExceptionsAndTheHandlerIsRestored) {
   EXPECT_EQ(handler_calls, 1);
   gsl_set_error_handler(before);
 }
+
+// Found by the runs fuzzer: nlohmann's parser reports a number beyond the double range as
+// out_of_range, not parse_error, and it escaped without the file.
+TEST(BadInput, JsonNumberBeyondTheDoubleRangeNamesTheFile) {
+  TempFile tf("{\"source\":\"a\",\"shape\":\"none\",\"n\":1e3100,\"Q\":3,\"Q_err\":0.1}\n",
+              ".json");
+  expect_error<csd::ParseError>([&] { csd::read_runs(tf.path()); },
+                                {tf.path() + ": invalid JSON", "number overflow"});
+}
