@@ -44,7 +44,8 @@ struct SeriesOptions {
 };
 
 // Checks every time is later than the one before (a repeated time, as at the junction of two
-// appended runs, drops the later row) and that there are points after t0.
+// appended runs, drops the later row when it holds the same values: check_repeat), that the
+// count never decreases and stays a count (at most 2^53), and that there are points after t0.
 Series make_series(const Table &table, const SeriesOptions &opt, const std::string &path);
 
 } // namespace csd
