@@ -14,6 +14,7 @@
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "memory.h"
 #include "update.h"
@@ -54,8 +55,19 @@ FixOutflow::FixOutflow(LAMMPS *lmp, int narg, char **arg)
       error->all(FLERR, "fix outflow: unknown keyword '{}'", kw);
   }
 
+  const double ylo = domain->boxlo[1], yhi = domain->boxhi[1];
+  if (!(yexit > ylo && yexit < yhi))
+    error->all(FLERR, "fix outflow: exit plane yexit = {} is outside the box (y from {} to {})",
+               yexit, ylo, yhi);
+  if (delete_flag && !(yexit - ddelete > ylo))
+    error->all(
+        FLERR,
+        "fix outflow: the deletion plane yexit - dy = {} is not above the box bottom y = {}; "
+        "grains would leave the box before they are deleted (lower dy or extend the box)",
+        yexit - ddelete, ylo);
+
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   global_freq = 1;
   extvector = 0; // totals: never normalised by the atom count
   peratom_flag = 1;
@@ -153,11 +165,25 @@ void FixOutflow::reduce() {
   reduced_step = update->ntimestep;
 }
 
+/* ---------------------------------------------------------------------- */
+// Grains of the group counted but still in the box (collective): they are not part of what is
+// left in the silo, though a count of the group includes them until they are deleted.
+
+double FixOutflow::counted_present() {
+  int *mask = atom->mask;
+  bigint n = 0, nall = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && stepcounted[i] >= 0.0) n++;
+  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return static_cast<double>(nall);
+}
+
 /* ----------------------------------------------------------------------
-   [0] grains counted, [1] their mass, [2] grains deleted
+   [0] grains counted, [1] their mass, [2] grains deleted, [3] grains counted, not yet deleted
 ------------------------------------------------------------------------- */
 
 double FixOutflow::compute_vector(int n) {
+  if (n == 3) return counted_present();
   if (reduced_step != update->ntimestep) reduce();
   return total[n];
 }

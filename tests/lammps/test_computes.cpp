@@ -1,7 +1,7 @@
 // compute obstacle/profile and compute silo/exit: grains at rest on a known bin of a bar, of a
 // circle's top and side and of an inclined edge, grains at known positions across the exit, the
-// bins' sum against the obstacle fix's force in a flowing scene, 1 against 2 MPI ranks, and bad
-// arguments.
+// bins' sum against the obstacle fix's force in a flowing scene, and bad arguments (1 to 4 MPI
+// ranks: test_mpi.cpp).
 #include "silo_test.h"
 
 #include "compute.h"
@@ -14,8 +14,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 using namespace silotest;
 
@@ -286,77 +284,6 @@ TEST(SiloExit, GrainsAtKnownPositionsGiveExactPackingAndVelocity) {
   EXPECT_EQ(v[2], 2.0);
 }
 
-namespace {
-
-// A short flowing silo with both computes written by fix ave/time (mode vector) into dir.
-std::string flowing_silo(const std::string &dir) {
-  return silo_header() +
-         "group floor empty\ngroup obs empty\n"
-         "fix floor floor obstacle floor 0 6 type 2\n"
-         "fix obs obs obstacle circle 17 6 8 type 2\n"
-         "lattice sq 0.8\n"
-         "region below block 1 33 1 5.5 -0.5 0.5 units box\n"
-         "region above block 1 33 14.6 30 -0.5 0.5 units box\n"
-         "create_atoms 1 region below\ncreate_atoms 1 region above\n"
-         "group flow subtract all silo_frozen\n"
-         "fix nve flow nve/sphere\n"
-         "fix grav flow gravity 1.0 vector 0 -1 0\n"
-         "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane "
-         "0 34\n"
-         "fix 2d all enforce2d\n"
-         "timestep 2e-4\n"
-         "compute prof all obstacle/profile obs 8\n"
-         "compute ex flow silo/exit 17 0 6 bins 6 band 1 loading obs 8\n"
-         "fix p all ave/time 2000 1 2000 c_prof[*] mode vector format %.15g file " +
-         dir +
-         "/prof.txt\n"
-         "fix e all ave/time 2000 1 2000 c_ex[*] mode vector format %.15g file " +
-         dir +
-         "/exit.txt\n"
-         "fix v all ave/time 2000 1 2000 c_ex[*] format %.15g file " +
-         dir +
-         "/surface.txt\n"
-         "run 8000\n";
-}
-
-// Every number of a fix ave/time file, comment lines left out.
-std::vector<double> numbers(const std::string &path) {
-  std::ifstream in(path);
-  std::vector<double> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    double x;
-    while (ls >> x)
-      out.push_back(x);
-  }
-  return out;
-}
-
-} // namespace
-
-TEST(Mpi, OneAndTwoRanksGiveTheSameProfilesAndExitState) {
-  std::string dirs[2];
-  for (int n = 1; n <= 2; n++) {
-    const std::string keep = write_temp("keep", "");
-    dirs[n - 1] = keep.substr(0, keep.rfind('/'));
-    const Result r = run_lmp_silo(flowing_silo(dirs[n - 1]), n);
-    ASSERT_EQ(r.status, 0) << r.output;
-  }
-  for (const char *file : {"/prof.txt", "/exit.txt", "/surface.txt"}) {
-    const auto a = numbers(dirs[0] + file), b = numbers(dirs[1] + file);
-    ASSERT_GE(a.size(), 10u) << file;
-    ASSERT_EQ(a.size(), b.size()) << file;
-    double load = 0.0;
-    for (size_t k = 0; k < a.size(); k++) {
-      EXPECT_NEAR(a[k], b[k], 1e-9 * (1.0 + std::fabs(a[k]))) << file << " value " << k;
-      load = std::max(load, std::fabs(a[k]));
-    }
-    EXPECT_GT(load, 1.0) << file << ": all values small, the test would not test them";
-  }
-}
-
 TEST(Errors, BadComputeArgumentsNameTheProblem) {
   const std::string scene = silo_header() + "group obs empty\nfix obs obs obstacle circle 17 6 8 "
                                             "type 2\nfix out all outflow 0\n";
@@ -367,6 +294,9 @@ TEST(Errors, BadComputeArgumentsNameTheProblem) {
                                              "group-ID obstacle/profile OBSTACLE-FIX-ID nbins'"},
       {"compute p all obstacle/profile obs 0",
        "compute obstacle/profile: nbins must be >= 1, got 0"},
+      {"compute p all obstacle/profile obs 45",
+       "compute obstacle/profile: nbins 45 is more than the 44 grains of fix obs; use at most one "
+       "bin per grain"},
       {"compute p all obstacle/profile nope 4\nrun 0",
        "compute obstacle/profile: no fix with ID 'nope'"},
       {"compute p all obstacle/profile out 4\nrun 0",
@@ -388,4 +318,30 @@ TEST(Errors, BadComputeArgumentsNameTheProblem) {
         << b.lines << ":\n"
         << r.output.substr(r.output.size() > 600 ? r.output.size() - 600 : 0);
   }
+}
+
+// The 44 grains of the 8 d circle and the 42 of the 8 d triangle lie on bin edges for every
+// divisor with an even number of grains per bin: each bin must still hold the same count.
+TEST(ObstacleProfile, BinsHoldEqualGrainCountsWhenTheCountDividesTheGrains) {
+  for (const auto &c : std::vector<std::pair<std::string, std::vector<int>>>{
+           {"circle 17 6 8", {11, 22, 44, 4, 2}}, {"triangle 17 6 8", {7, 21, 42, 6, 3}}}) {
+    for (int nbins : c.second) {
+      Lammps l;
+      l.cmd(silo_header());
+      l.cmd("group obs empty\nfix obs obs obstacle " + c.first + " type 2");
+      const double ngrains = l.fix_vector("obs", 4);
+      l.cmd("compute prof all obstacle/profile obs " + std::to_string(nbins) + "\nrun 0");
+      const auto p = compute_array(l, "prof");
+      for (int b = 0; b < nbins; b++)
+        EXPECT_EQ(p[b][NG], ngrains / nbins) << c.first << ", " << nbins << " bins: bin " << b;
+    }
+  }
+}
+
+TEST(Errors, SiloExitIsRefusedInThreeDimensions) {
+  const Result r = run_lmp_silo("units lj\natom_style sphere\nregion b block 0 10 0 10 0 10\n"
+                                "create_box 1 b\ncompute e all silo/exit 5 1 2\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: compute silo/exit: requires dimension 2"), std::string::npos)
+      << r.output;
 }

@@ -14,8 +14,8 @@ using namespace silotest;
 namespace {
 
 // One bar (11 grains, y = [5, 6], centres at y = 5.5) and grains set on top of it at rest.
-void bar_scene(Lammps &l, const std::string &grains) {
-  l.cmd(silo_header());
+void bar_scene(Lammps &l, const std::string &grains, const std::string &pair = STOCK_PAIR) {
+  l.cmd(silo_header(34.0, -20.0, 40.0, pair));
   l.cmd("group bar empty");
   l.cmd("fix bar bar obstacle bar 17 5 6 type 2");
   l.cmd(grains);
@@ -32,11 +32,13 @@ double hertz_overlap(double F) {
   return std::pow(F / (2e5 * std::sqrt(0.25)), 2.0 / 3.0);
 }
 
+class RestingGrain : public PairStyleTest {};
+
 } // namespace
 
-TEST(FixObstacle, GrainAtRestOnBarCarriesItsWeight) {
+TEST_P(RestingGrain, OnBarCarriesItsWeight) {
   Lammps l;
-  bar_scene(l, "create_atoms 1 single 17 6.5 0");
+  bar_scene(l, "create_atoms 1 single 17 6.5 0", GetParam());
   l.cmd("run 200000"); // 20 time units: the bounce decays to ~1e-8 of the weight
   const double W = GRAIN_MASS * 1.0;
   EXPECT_NEAR(l.fix_vector("bar", 1), -W, 1e-6 * W);
@@ -51,6 +53,8 @@ TEST(FixObstacle, GrainAtRestOnBarCarriesItsWeight) {
     if (l.lmp->atom->type[i] == 1) y = x[i][1];
   EXPECT_NEAR((6.5 - y) / hertz_overlap(W), 1.0, 1e-4);
 }
+
+SILO_FOR_EACH_PAIR(RestingGrain);
 
 TEST(FixObstacle, OffCentreGrainGivesTorqueOfWeightTimesArm) {
   Lammps l;
@@ -112,4 +116,20 @@ TEST(FixObstacle, GrainsArePlacedAndFrozenWhereTheShapeSays) {
   for (int i = 0; i < atom->nlocal; i++)
     ylo_after = std::min(ylo_after, atom->x[i][1] - atom->radius[i]);
   EXPECT_EQ(ylo_after, ylo);
+}
+
+// Grains created by fix obstacle get the per-atom values of fixes defined before it, as grains
+// created by create_atoms do: fix outflow marks them "never counted" (-1).
+TEST(FixObstacle, CreatedGrainsGetThePerAtomValuesOfEarlierFixes) {
+  Lammps l;
+  l.cmd(silo_header());
+  l.cmd("fix out all outflow 0\ngroup obs empty\nfix obs obs obstacle circle 17 5 8 type 2");
+  const std::vector<double> counted = l.fix_peratom_by_tag("out");
+  int nobstacle = 0;
+  for (size_t tag = 1; tag < counted.size(); tag++)
+    if (!std::isnan(counted[tag])) {
+      EXPECT_EQ(counted[tag], -1.0) << "grain " << tag;
+      nobstacle++;
+    }
+  EXPECT_EQ(nobstacle, 44);
 }

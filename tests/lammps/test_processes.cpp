@@ -1,6 +1,6 @@
 // Runs of lmp_silo as child processes: bad input ends LAMMPS with a message naming the problem;
-// 1 and 2 MPI ranks give the same count and force; a restart continues the count and force
-// series; siloplugin.so loads into a LAMMPS built with the PLUGIN package.
+// a restart continues the count and force series (1 to 4 MPI ranks: test_mpi.cpp); siloplugin.so
+// loads into a LAMMPS built with the PLUGIN package.
 #include "silo_test.h"
 
 #include <gtest/gtest.h>
@@ -41,7 +41,33 @@ const BadInput BAD[] = {
     {"unknown keyword", "fix o obs obstacle circle 17 5 8 type 2 colour red",
      "fix obstacle: unknown keyword 'colour'"},
     {"spacing too wide", "fix o obs obstacle circle 17 5 8 type 2 spacing 1.5",
-     "fix obstacle: circle: spacing must be positive and at most one grain diameter"},
+     "fix obstacle: circle: spacing must be between 0.01 and 1 grain diameter"},
+    {"spacing too close", "fix o obs obstacle circle 17 5 8 type 2 spacing 1e-9",
+     "fix obstacle: circle: spacing must be between 0.01 and 1 grain diameter (at most one, so "
+     "that no grain can pass between two outline grains), got 0.000000"},
+    {"polygon count overflow", "fix o obs obstacle polygon 1073741823 13 3 21 3 17 9.93 type 2",
+     "fix obstacle: polygon 1073741823 needs 2 N = 2147483646 vertex coordinates, got 8"},
+    {"negative thickness", "fix o obs obstacle bar 17 5 6 thickness -1 type 2",
+     "fix obstacle: thickness must be positive (at least one diameter), got -1"},
+    {"two obstacles, one group",
+     "fix o obs obstacle circle 17 5 8 type 2\nfix o2 obs obstacle circle 17 20 8 type 2",
+     "fix obstacle o2: group obs already holds the grains of fix obstacle o"},
+    {"a group of moving grains",
+     "create_atoms 1 single 17 25 0\ngroup mv id 1\nfix o mv obstacle circle 17 5 8 type 2",
+     "fix obstacle o: group mv holds 1 atom(s) not of type 2"},
+    {"a group of too few grains",
+     "create_atoms 2 single 17 25 0\ngroup mv id 1\nfix o mv obstacle circle 17 5 8 type 2",
+     "fix obstacle o: group mv holds 1 atom(s) but this circle has 44 grains"},
+    {"unfixed obstacle", "fix o obs obstacle circle 17 5 8 type 2\nunfix o\nrun 0",
+     "fix freeze/silo: 44 frozen grain(s) belong to no fix obstacle"},
+    {"obstacle replaced on another group",
+     "fix o obs obstacle circle 17 5 8 type 2\ngroup obs2 empty\n"
+     "fix o obs2 obstacle bar 17 20 6 type 2\nrun 0",
+     "fix freeze/silo: 44 frozen grain(s) belong to no fix obstacle"},
+    {"outflow above the box", "fix out all outflow 50",
+     "fix outflow: exit plane yexit = 50 is outside the box (y from -20 to 40)"},
+    {"outflow deletes below the box", "fix out all outflow 0 delete 30",
+     "fix outflow: the deletion plane yexit - dy = -30 is not above the box bottom y = -20"},
     {"integrated obstacle",
      "fix o obs obstacle circle 17 5 8 type 2\nfix nve all nve/sphere\nrun 0",
      "fix obstacle: fix nve (nve/sphere) integrates 44 grains of obstacle o"},
@@ -68,8 +94,8 @@ const char *MOTION =
     "thermo_modify format float %.15g\n"
     "thermo 1000\n";
 
-std::string flowing_scene(const std::string &tail) {
-  return silo_header() + "group floor empty\ngroup obs empty\n" + OBSTACLES +
+std::string flowing_scene(const std::string &tail, const std::string &pair = STOCK_PAIR) {
+  return silo_header(34.0, -20.0, 40.0, pair) + "group floor empty\ngroup obs empty\n" + OBSTACLES +
          "lattice sq 0.8\n"
          "region below block 1 33 1 11 -0.5 0.5 units box\n"
          "region above block 1 33 13.6 24 -0.5 0.5 units box\n"
@@ -102,47 +128,36 @@ std::vector<std::vector<double>> thermo_rows(const std::string &out) {
   return rows;
 }
 
+class Mpi : public PairStyleTest {};
+class Restart : public PairStyleTest {};
+
 } // namespace
 
 TEST(Errors, EveryBadArgumentNamesTheProblem) {
   for (const auto &bad : BAD) {
     const Result r = run_lmp_silo(silo_header() + "group obs empty\n" + bad.lines + "\n");
     EXPECT_NE(r.status, 0) << bad.what;
-    EXPECT_NE(r.output.find(std::string("ERROR: ") + bad.message), std::string::npos)
+    // LAMMPS 4 Feb 2025's granular pair styles refuse a second fix freeze themselves, in their
+    // init, before fix obstacle's; 29 Sep 2021 has no such message
+    const bool lammps_refused =
+        bad.what == std::string("fix freeze") &&
+        r.output.find("ERROR: Only one fix freeze command at a time allowed") != std::string::npos;
+    EXPECT_TRUE(lammps_refused ||
+                r.output.find(std::string("ERROR: ") + bad.message) != std::string::npos)
         << bad.what << ":\n"
         << r.output.substr(r.output.size() > 600 ? r.output.size() - 600 : 0);
   }
 }
 
-TEST(Mpi, OneAndTwoRanksGiveTheSameCountAndForce) {
-  const std::string scene = flowing_scene("run 10000\n");
-  const Result one = run_lmp_silo(scene, 1);
-  const Result two = run_lmp_silo(scene, 2);
-  ASSERT_EQ(one.status, 0) << one.output;
-  ASSERT_EQ(two.status, 0) << two.output;
-  const auto a = thermo_rows(one.output), b = thermo_rows(two.output);
-  ASSERT_EQ(a.size(), 11u);
-  ASSERT_EQ(b.size(), a.size());
-  EXPECT_GT(a.back()[1], 0.0) << "no grain left: the test would not test counting";
-  EXPECT_LT(a.back()[4], 0.0) << "the obstacle carries no load: the test would not test force";
-  for (size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k][1], b[k][1]) << "count at step " << a[k][0];
-    EXPECT_EQ(a[k][2], b[k][2]) << "mass at step " << a[k][0];
-    for (int c = 3; c <= 5; ++c) // summation order differs between rank counts
-      EXPECT_NEAR(a[k][c], b[k][c], 1e-9 * (1.0 + std::fabs(a[k][c]))) << "step " << a[k][0];
-    EXPECT_EQ(a[k][6], b[k][6]) << "contacts at step " << a[k][0];
-  }
-}
-
-TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
+TEST_P(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   const std::string dir = write_temp("keep", "");
   const std::string d = dir.substr(0, dir.rfind('/'));
-  const Result whole =
-      run_lmp_silo(flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n"));
+  const Result whole = run_lmp_silo(
+      flowing_scene("run 10000\nwrite_restart " + d + "/half.restart\nrun 5000\n", GetParam()));
   ASSERT_EQ(whole.status, 0) << whole.output;
   // the continuation: same styles re-issued after read_restart, as a user would
-  const std::string cont =
-      "read_restart " + d + "/half.restart\n" + silo_pair() + OBSTACLES + MOTION + "run 5000\n";
+  const std::string cont = "read_restart " + d + "/half.restart\n" + silo_pair(GetParam()) +
+                           OBSTACLES + MOTION + "run 5000\n";
   const Result rest = run_lmp_silo(cont);
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_NE(rest.output.find("group obs already holds 19 grains; building none"),
@@ -161,18 +176,22 @@ TEST(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   }
 }
 
+SILO_FOR_EACH_PAIR(Restart);
+
 TEST(Plugin, LoadsIntoLammpsWithThePluginPackage) {
   if (std::string(SILO_PLUGIN_LMP).empty())
     GTEST_SKIP() << "no LAMMPS with PLUGIN given (configure with -DSILO_PLUGIN_LMP=...)";
   const std::string in = write_temp("in.plugin", std::string("plugin load ") + SILO_PLUGIN_SO +
-                                                     "\n" + flowing_scene("run 5000\n"));
+                                                     "\n" + flowing_scene("run 5000\n", PAIR_2D));
   const std::string dir = in.substr(0, in.rfind('/'));
   const Result r = run("cd " + dir + " && " + SILO_PLUGIN_LMP + " -nocite -in " + in);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("Loading plugin: frozen-grain obstacle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Loading plugin: gran/hertz/history with a contact kernel"),
+            std::string::npos);
   EXPECT_NE(r.output.find("fix obstacle obs: built a bar of 19 grains"), std::string::npos);
   // the same scene in lmp_silo gives the same numbers
-  const Result ref = run_lmp_silo(flowing_scene("run 5000\n"));
+  const Result ref = run_lmp_silo(flowing_scene("run 5000\n", PAIR_2D));
   const auto a = thermo_rows(r.output), b = thermo_rows(ref.output);
   ASSERT_EQ(a.size(), 6u);
   ASSERT_EQ(b.size(), a.size());

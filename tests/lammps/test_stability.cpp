@@ -7,6 +7,7 @@
 #include "lammps.h"
 
 #include "csd/stability.h"
+#include "silo_compat.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +31,7 @@ struct Collision {
 };
 
 // Two unit grains meet head-on at relative speed v; dt = t_c / steps, t_c from the model.
-Collision head_on(double kn, double gamma_n, double v, double steps) {
+Collision head_on(double kn, double gamma_n, double v, double steps, const std::string &pair) {
   csd::ContactInput in;
   in.kn = kn;
   in.gamma_n = gamma_n;
@@ -41,7 +42,7 @@ Collision head_on(double kn, double gamma_n, double v, double steps) {
   l.cmd("units lj\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
         "comm_modify vel yes\nregion box block 0 20 0 10 -0.5 0.5\ncreate_box 1 box\n"
         "create_atoms 1 single 9.5 5 0\ncreate_atoms 1 single 10.5000000001 5 0");
-  l.cmd("pair_style gran/hertz/history " + num(kn) + " NULL " + num(gamma_n) +
+  l.cmd("pair_style " + pair + " " + num(kn) + " NULL " + num(gamma_n) +
         " NULL 0.0 0\npair_coeff * *\nneighbor 0.3 bin");
   l.cmd("set atom 1 vx " + num(0.5 * v) + "\nset atom 2 vx " + num(-0.5 * v));
   l.cmd("fix nve all nve/sphere\nfix 2d all enforce2d\ntimestep " + num(dt));
@@ -74,11 +75,14 @@ double hertz_contact_time(double kn, double v) {
   return 3.2180655 * std::pow(meff * meff / (K * K * v), 0.2);
 }
 
+class HeadOn : public PairStyleTest {};
+class Static : public PairStyleTest {};
+
 } // namespace
 
-TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer) {
+TEST_P(HeadOn, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimesStiffer) {
   for (const double kn : {2e8, 2e10}) {
-    const Collision c = head_on(kn, 0.0, 1.0, 200);
+    const Collision c = head_on(kn, 0.0, 1.0, 200, GetParam());
     std::printf("kn=%g: t_c/t_Hertz = %.6f, KE after/before - 1 = %.2e\n", kn,
                 c.contact_time / hertz_contact_time(kn, 1.0), c.ke_ratio - 1);
     EXPECT_NEAR(c.contact_time / hertz_contact_time(kn, 1.0), 1.0, 0.01) << "kn = " << kn;
@@ -86,7 +90,7 @@ TEST(Collision, UndampedHertzContactTimeAndEnergyAtPaperStiffnessAndHundredTimes
   }
 }
 
-TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
+TEST_P(HeadOn, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
   // the paper's kn = 2e8, gamma_n = 1e4: e ~ 0.96 at v = 1, lower at higher speed
   double previous = 1.0;
   for (const double v : {0.25, 1.0, 4.0}) {
@@ -95,7 +99,7 @@ TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
     in.gamma_n = 1e4;
     in.v = v;
     const double e_model = csd::contact(in).restitution;
-    const Collision c = head_on(2e8, 1e4, v, 200);
+    const Collision c = head_on(2e8, 1e4, v, 200, GetParam());
     std::printf("kn=2e8 gamma_n=1e4 v=%g: e = %.5f (model %.5f)\n", v, c.restitution, e_model);
     EXPECT_NEAR(c.restitution, e_model, 0.01 * e_model) << "v = " << v;
     EXPECT_LT(c.restitution, previous) << "v = " << v;
@@ -103,11 +107,11 @@ TEST(Collision, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
   }
 }
 
-TEST(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
+TEST_P(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
   Lammps l;
   l.cmd(silo_header());
   // frictionless, so the two contacts carry the weight along their normals alone
-  l.cmd("pair_style gran/hertz/history 2e5 NULL 158 NULL 0.0 1\npair_coeff * *");
+  l.cmd("pair_style " + std::string(GetParam()) + " 2e5 NULL 158 NULL 0.0 1\npair_coeff * *");
   l.cmd("group floor empty\nfix floor floor obstacle floor 0 0 type 2"); // closed floor
   l.cmd("create_atoms 1 single 17 0.87 0\ngroup flow subtract all silo_frozen");
   l.cmd("fix nve flow nve/sphere\nfix grav flow gravity 1.0 vector 0 -1 0\nfix 2d all enforce2d");
@@ -128,6 +132,9 @@ TEST(Static, GrainInTheFloorsHollowSitsAtTheHertzOverlap) {
   EXPECT_NEAR(sink_sim / sink_model, 1.0, 1e-3);
   EXPECT_NEAR(l.fix_vector("floor", 1), -GRAIN_MASS, 1e-6 * GRAIN_MASS);
 }
+
+SILO_FOR_EACH_PAIR(HeadOn);
+SILO_FOR_EACH_PAIR(Static);
 
 namespace {
 
@@ -200,4 +207,126 @@ TEST(Guard, AGrainFasterThanVmaxStopsTheRun) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("ERROR: fix stability: largest grain speed"), std::string::npos)
       << r.output;
+}
+
+TEST(Guard, ANanVelocityStopsTheRunAtSetup) {
+  // inf - inf is NaN: a NaN speed must not vanish in the largest-speed reduction
+  const Result r = run_lmp_silo(guarded_pile(0.5, "variable nan atom 1e308*10-1e308*10\n"
+                                                  "set atom 100 vx v_nan\n"
+                                                  "fix stab flow stability") +
+                                "run 100\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: a position or velocity is NaN or infinite at "
+                          "step 0"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Guard, AnUnknownKeywordIsNamed) {
+  const Result r =
+      run_lmp_silo(guarded_pile(0.5, "fix stab flow stability colour red") + "run 0\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: fix stability: unknown keyword 'colour' (use every, v, overlap, "
+                          "vmax, warn or stop)"),
+            std::string::npos)
+      << r.output;
+}
+
+namespace {
+
+// fix stability's report on one grain in a box with the given pair style and walls (run 0).
+Result stability_report(const std::string &contacts) {
+  return run_lmp_silo("units lj\ndimension 2\natom_style sphere\nboundary f f p\n"
+                      "comm_modify vel yes\nregion box block 0 10 0 10 -0.5 0.5\n"
+                      "create_box 2 box\ncreate_atoms 1 single 5 5 0\n" +
+                      contacts +
+                      "\nfix nve all nve/sphere\nfix 2d all enforce2d\n"
+                      "fix stab all stability v 1\ntimestep 1e-5\nrun 0\n");
+}
+
+bool has(const Result &r, const std::string &text) {
+  return r.output.find(text) != std::string::npos;
+}
+
+// pair granular hertz/material E, nu: LAMMPS's kn = 4/3 E* with E* = E / (2 (1 - nu^2)).
+double hertz_material_kn(double E, double nu) {
+  return 4.0 / 3.0 * E / (2.0 * (1.0 - nu * nu));
+}
+
+std::string g6(double x) { // as fix stability prints kn and gamma_n
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", x);
+  return buf;
+}
+
+} // namespace
+
+TEST(Contacts, ClassicPairAndWallCoefficientsAreReadInEveryVersion) {
+  const Result r = stability_report(
+      "pair_style gran/hertz/history 2e5 NULL 158 NULL 0.5 1\npair_coeff * *\n"
+      "fix hertzwall all wall/gran hertz/history 3e5 NULL 120 NULL 0.5 1 xplane 0 10\n"
+      "fix hookewall all wall/gran hooke 1e5 NULL 50 NULL 0.5 0 yplane 0 10");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "grain-grain        Hertz kn = 200000 gamma_n = 158: t_c")) << r.output;
+  EXPECT_TRUE(has(r, "grain-frozen grain Hertz kn = 200000 gamma_n = 158: t_c")) << r.output;
+  EXPECT_TRUE(has(r, "grain-wall hertzwall Hertz kn = 300000 gamma_n = 120: t_c")) << r.output;
+  // a history-free hooke wall is recognised as Hooke even where the wall's model is hidden
+  EXPECT_TRUE(has(r, "grain-wall hookewall Hooke kn = 100000 gamma_n = 50: t_c")) << r.output;
+}
+
+TEST(Contacts, PairGranularHertzMaterialGivesFourThirdsOfTheEffectiveModulus) {
+  // types 1 and 2 of different moduli: their pair's E* is mixed by LAMMPS
+  const Result r = stability_report(
+      "pair_style granular\n"
+      "pair_coeff 1 1 hertz/material 1e5 0.5 0.3 tangential linear_nohistory 1.0 0.4\n"
+      "pair_coeff 2 2 hertz/material 3e5 0.5 0.3 tangential linear_nohistory 1.0 0.4\n"
+      "fix granwall all wall/gran granular hertz/material 1e5 0.5 0.3 tangential linear_nohistory "
+      "1.0 0.4 xplane 0 10");
+  if (!SiloCompat::granular_models()) {
+    EXPECT_NE(r.status, 0);
+    EXPECT_TRUE(has(r, "ERROR: fix stability: cannot check pair_style granular")) << r.output;
+    return;
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  const double mixed = 1.0 / ((1.0 - 0.09) / 1e5 + (1.0 - 0.09) / 3e5); // E* of types 1 and 2
+  EXPECT_TRUE(has(r, "grain-grain (types 1 1) Hertz kn = " + g6(hertz_material_kn(1e5, 0.3)) +
+                         " gamma_n = 0.5: t_c"))
+      << r.output;
+  EXPECT_TRUE(has(r, "grain-grain (types 2 2) Hertz kn = " + g6(hertz_material_kn(3e5, 0.3))))
+      << r.output;
+  EXPECT_TRUE(has(r, "grain-grain (types 1 2) Hertz kn = " + g6(4.0 / 3.0 * mixed))) << r.output;
+  EXPECT_TRUE(has(r, "grain-wall granwall Hertz kn = " + g6(hertz_material_kn(1e5, 0.3))))
+      << r.output;
+}
+
+TEST(Contacts, PairGranularHookeWithVelocityDampingIsPerEffectiveMass) {
+  const Result r = stability_report("pair_style granular\npair_coeff * * hooke 1e5 10 damping "
+                                    "velocity tangential linear_nohistory 1.0 0.4");
+  if (!SiloCompat::granular_models()) {
+    EXPECT_NE(r.status, 0);
+    return;
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  // F = -10 v_n = -m_eff gamma_n v_n: m_eff = m/2 between grains, m against a frozen grain
+  EXPECT_TRUE(
+      has(r, "grain-grain (types 1 1) Hooke kn = 100000 gamma_n = " + g6(10.0 / (GRAIN_MASS / 2))))
+      << r.output;
+  EXPECT_TRUE(
+      has(r, "grain-frozen grain (types 1 1) Hooke kn = 100000 gamma_n = " + g6(10.0 / GRAIN_MASS)))
+      << r.output;
+}
+
+TEST(Contacts, AModelWithoutAFormulaIsNamedNotGuessed) {
+  const Result r = stability_report(
+      "pair_style granular\npair_coeff * * hertz/material 1e5 0.8 0.3 damping tsuji tangential "
+      "linear_nohistory 1.0 0.4");
+  if (!SiloCompat::granular_models()) {
+    EXPECT_NE(r.status, 0);
+    return;
+  }
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "WARNING: fix stability: grain-grain (types 1 1) contact (normal "
+                     "hertz/material, damping tsuji) is not checked"))
+      << r.output;
+  EXPECT_FALSE(has(r, "grain-grain (types 1 1) Hertz")) << r.output;
 }
