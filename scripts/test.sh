@@ -18,6 +18,7 @@ current_src=$(bash "$top/cmake/lammps-source.sh" current-src)
 
 bash "$top/scripts/build.sh" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSILO_PLUGIN_LMP="$plugin_lmp"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
+bash "$top/scripts/fuzz.sh" "$build-fuzz" # every reader under libFuzzer, FUZZ_SECONDS (60) each
 
 # LAMMPS 4 Feb 2025: its headers and liblammps (beside its lmp), as for a cluster's LAMMPS
 cmake -S "$top" -B "$build-lammps2025" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -112,6 +112,17 @@ const char *kRunColumns[] = {"source",    "shape",    "W",
                              "reliable",  "clogged",  "start_reason",
                              "end_reason"};
 
+// An integer field (seed, n) of a run record, 0 when absent; a JSON number of any kind is read
+// as a double first, since converting one beyond the integer's range would be undefined.
+double integer_field(const json &j, const char *key, double lowest, const std::string &path) {
+  const double v = j.value(key, 0.0);
+  if (v != std::floor(v) || v < lowest || v > kMaxCount)
+    throw ParseError(path, 0,
+                     std::string("the field ") + key + " holds " + fmt(v, 17) +
+                         ", which is not an integer from " + fmt(lowest, 17) + " to 2^53.");
+  return v;
+}
+
 RunRow row_from_json(const json &j, const std::string &path) {
   RunRow r;
   try {
@@ -119,14 +130,14 @@ RunRow row_from_json(const json &j, const std::string &path) {
     r.meta.shape = j.at("shape").get<std::string>();
     r.meta.W = j.value("W", 0.0);
     r.meta.L = j.value("L", 0.0);
-    r.meta.seed = j.value("seed", 0L);
+    r.meta.seed = static_cast<long>(integer_field(j, "seed", -kMaxCount, path));
     if (j.value("units", std::string("reduced")) != "reduced")
       throw ParseError(path, 0,
                        "this result is in SI units; `csd fit` needs the reduced-unit "
                        "output of `csd run` (without --si).");
     r.tmin = j.at("tmin").get<double>();
     r.tmax = j.at("tmax").get<double>();
-    r.n = j.value("n", std::size_t{0});
+    r.n = static_cast<std::size_t>(integer_field(j, "n", 0, path));
     r.mass_per_grain = j.value("mass_per_grain", kGrainMass);
     r.Q = j.at("Q").get<double>();
     r.Q_err = j.at("Q_err").get<double>();
@@ -149,7 +160,11 @@ RunRow row_from_json(const json &j, const std::string &path) {
                      std::string("a run record lacks a field or has a wrong type (") + e.what() +
                          "); give files written by `csd run --json` or `--csv`.");
   }
-  check_shape(r.meta.shape);
+  try {
+    check_shape(r.meta.shape);
+  } catch (const InputError &e) {
+    throw ParseError(path, 0, e.what());
+  }
   return r;
 }
 
@@ -275,7 +290,7 @@ std::vector<RunRow> read_runs(const std::string &path) {
     json j;
     try {
       j = json::parse(text);
-    } catch (const json::parse_error &e) {
+    } catch (const json::exception &e) { // parse_error, and out_of_range for 1e3100
       throw ParseError(path, 0, std::string("invalid JSON (") + e.what() + ").");
     }
     const json &list = j.is_array() ? j : (j.contains("runs") ? j.at("runs") : json::array({j}));
@@ -306,10 +321,19 @@ std::vector<RunRow> read_runs(const std::string &path) {
       if (f[i].empty()) continue;
       if (k == "source" || k == "shape" || k.find("reason") != std::string::npos) {
         j[k] = f[i];
+        try { // a text field goes into JSON output later: it must be valid UTF-8 now
+          (void)j[k].dump();
+        } catch (const json::type_error &) {
+          throw ParseError(path, lineno,
+                           "field " + std::to_string(i + 1) + " (" + k + ") holds " +
+                               quote_text(f[i]) +
+                               ", which is not UTF-8 text; the table is corrupt: repair it or "
+                               "rerun `csd run --csv`.");
+        }
       } else if (k == "has_force" || k == "reliable" || k == "clogged") {
         j[k] = f[i] == "1";
       } else if (k == "seed" || k == "n") {
-        j[k] = std::stol(f[i]);
+        j[k] = parse_integer(f[i], path, lineno, i + 1);
       } else {
         j[k] = parse_number(f[i], path, lineno, i + 1);
       }
