@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# Fuzzes every reader of the analysis library (fix ave/time series, dump, log, csd run CSV/JSON)
+# Fuzzes every reader of the analysis library (fix ave/time series, dump, log, csd run CSV/JSON, avalanches)
 # with clang's libFuzzer under ASan/UBSan for a bounded time, starting from the committed corpus
 # (tests/fuzz/corpus/<target>/, which also holds every crash found so far, as a regression).
 #   scripts/fuzz.sh [BUILD_DIR]      default BUILD_DIR: ./build-fuzz
-#   FUZZ_SECONDS=60 (per target)  FUZZ_TARGETS="avetime dump log runs"
+#   FUZZ_SECONDS=60 (per target)  FUZZ_TARGETS="avetime dump log runs avalanches"
 # A crash leaves its input in BUILD_DIR/crashes/<target>/ and fails the script: fix the bug, then
 # commit the input into the corpus. New inputs the fuzzer finds stay in BUILD_DIR (not committed).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$top/build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
-targets=${FUZZ_TARGETS:-avetime dump log runs}
+targets=${FUZZ_TARGETS:-avetime dump log runs avalanches}
 bash "$top/scripts/deps.sh"
 cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DSILO_FUZZ=ON -DBUILD_TESTING=OFF -DSILO_BUILD_PLUGIN=OFF \

@@ -5,7 +5,7 @@ target_link_libraries(csd_fuzz_inputs PUBLIC csd)
 silo_warnings(csd_fuzz_inputs)
 
 if(SILO_FUZZ)
-  foreach(target AveTime Dump Log Runs)
+  foreach(target AveTime Dump Log Runs Avalanches)
     string(TOLOWER ${target} name)
     add_executable(fuzz_${name} fuzz_main.cpp)
     target_compile_definitions(fuzz_${name} PRIVATE CSD_FUZZ_TARGET=${target})

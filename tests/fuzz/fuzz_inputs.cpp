@@ -1,5 +1,6 @@
 #include "fuzz_inputs.h"
 
+#include "csd/avalanche.h"
 #include "csd/avetime.h"
 #include "csd/beverloo.h"
 #include "csd/convergence.h"
@@ -101,6 +102,18 @@ void runs(const std::string &path) {
   csd::fit_beverloo(csd::qno_points(rows));
 }
 
+// `csd avalanches FILE`: the statistics of every scene, with and without avalanche 0.
+void avalanches(const std::string &path) {
+  const csd::AvalancheFile f = csd::read_avalanches(path);
+  for (bool keep_first : {false, true}) {
+    const auto scenes = csd::avalanche_scenes({f}, keep_first);
+    for (const auto &sc : scenes)
+      for (double v : {sc.stats.mean, sc.stats.mean_err, sc.stats.J, sc.stats.J_err,
+                       sc.stats.J_tail, sc.stats.J_tail_err, sc.stats.ks})
+        if (!std::isfinite(v)) throw std::logic_error("csd avalanches gave a non-finite number");
+  }
+}
+
 } // namespace
 
 const char *name(Target t) {
@@ -113,6 +126,8 @@ const char *name(Target t) {
     return "log";
   case Target::Runs:
     return "runs";
+  case Target::Avalanches:
+    return "avalanches";
   }
   return "?";
 }
@@ -132,6 +147,9 @@ std::string run_one(Target t, const std::uint8_t *data, std::size_t size) {
       break;
     case Target::Runs:
       runs(file.path());
+      break;
+    case Target::Avalanches:
+      avalanches(file.path());
       break;
     }
   } catch (const csd::ParseError &e) {

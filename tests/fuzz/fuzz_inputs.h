@@ -11,13 +11,15 @@
 namespace csdfuzz {
 
 enum class Target {
-  AveTime, // fix ave/time series (scalar or vector mode), to Q and dF/dt as `csd run`
-  Dump,    // dump custom frames, to Q and dF/dt as `csd run --dump`
-  Log,     // log.lammps, to the wall time per time unit as `csd convergence --log`
-  Runs     // csd run --csv/--json tables, to C_SD and Beverloo fits as `csd fit` / `beverloo`
+  AveTime,   // fix ave/time series (scalar or vector mode), to Q and dF/dt as `csd run`
+  Dump,      // dump custom frames, to Q and dF/dt as `csd run --dump`
+  Log,       // log.lammps, to the wall time per time unit as `csd convergence --log`
+  Runs,      // csd run --csv/--json tables, to C_SD and Beverloo fits as `csd fit` / `beverloo`
+  Avalanches // <out>.avalanches.txt, to the size statistics as `csd avalanches`
 };
 
-// Target name as used for the corpus directories and executables (avetime, dump, log, runs).
+// Target name as used for the corpus directories and executables (avetime, dump, log, runs,
+// avalanches).
 const char *name(Target t);
 
 // Runs one input. Returns "" when it gave a result with finite numbers or one of csd's typed

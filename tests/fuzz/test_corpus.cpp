@@ -43,8 +43,8 @@ TEST_P(Corpus, EveryInputGivesAResultOrATypedError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fuzz, Corpus,
-                         ::testing::Values(Target::AveTime, Target::Dump, Target::Log,
-                                           Target::Runs),
+                         ::testing::Values(Target::AveTime, Target::Dump, Target::Log, Target::Runs,
+                                           Target::Avalanches),
                          [](const auto &p) { return std::string(csdfuzz::name(p.param)); });
 
 // The shipped LAMMPS series cut at every byte of its header and first rows and at 300 random
