@@ -15,7 +15,8 @@ requeued) and the runner books it unfinished (not failed), lock released; the wa
 requeued (Restarts=1); both resume from their restart step and finish with one continuous series
 (one row per output step, counts never decreasing); every task completes with exit 0, with its
 Slurm output file; the tables job completes with runs.csv (3 scenes), csd.md and csd.json.
-Exit 77 (skipped) only when the Slurm or munge binaries are missing or cannot run at all.
+Exit 77 (skipped) only when the Slurm or munge binaries are missing or cannot run at all (slurmd
+also needs a cgroup filesystem on /sys/fs/cgroup, which a bare chroot lacks).
 Runtime: about 45 s on two cores.
 """
 
@@ -220,6 +221,12 @@ def main():
             print(f"test_slurm: SKIPPED: `{' '.join(cmd)}` cannot run here (rc {r.returncode}): "
                   f"{(r.stderr or r.stdout).strip()[:300]}")
             sys.exit(SKIP)
+    # slurmd 22.05 initialises its cgroup plugin whatever the proctrack and task plugins are, and
+    # stops without a cgroup filesystem (a bare chroot has none)
+    if not os.path.ismount("/sys/fs/cgroup"):
+        print("test_slurm: SKIPPED: no cgroup filesystem on /sys/fs/cgroup, without which slurmd "
+              "(Slurm 22.05) cannot start; mount one (or run on a machine with systemd) to test")
+        sys.exit(SKIP)
     lmp = find_lmp()
     csd = os.environ.get("SILO_CSD") or shutil.which("csd")
     c = Checks("test_slurm")
