@@ -61,7 +61,12 @@ AvalancheFile read_avalanches(const std::string &path) {
         const double x = number(path, lineno, key, v);
         if (*key == 'W') f.W = x;
         if (*key == 'L') f.L = x;
-        if (*key == 's') f.seed = static_cast<long>(x);
+        if (*key == 's') {
+          // a seed is a whole number LAMMPS accepts (a positive int): no conversion beyond it
+          if (!(x >= 0 && x <= 2147483647.0 && x == std::floor(x)))
+            throw ParseError(path, lineno, "the header's seed=" + v + " is not a seed of LAMMPS.");
+          f.seed = static_cast<long>(x);
+        }
       }
       continue;
     }
