@@ -799,6 +799,12 @@ int main(int argc, char **argv) {
       po.outdir = plot_dir;
       po.run = !plot_nognu;
       std::vector<std::string> files = csd::plot_vs_L(rows, "q_dfdt_vs_L", po, sel);
+      if (files.empty())
+        std::cerr << "csd plot: no Q and |dF/dt| against L: every run with an obstacle has fewer "
+                     "than "
+                  << sel.min_window_grains
+                  << " grains in its window (left out, as by the C_SD fit); run longer scenes or "
+                     "lower --min-grains.\n";
       for (auto &f :
            csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g, sel), plot_g, "dfdt_vs_Q", po))
         files.push_back(f);

@@ -96,13 +96,19 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
                                    const PlotOptions &opt, const FitSelection &sel) {
   std::map<double, std::vector<double>> qno; // W -> Q of runs without obstacle
   std::map<std::string, std::map<double, std::vector<const RunRow *>>> by; // shape -> W -> runs
+  bool any_obstacle = false;
   for (const auto &r : runs) {
-    if (r.meta.shape == "none")
+    if (r.meta.shape == "none") {
       qno[r.meta.W].push_back(r.Q_mass());
-    else if (r.meta.shape != kUnknownShape && // as the C_SD fit: no unknown shape, no early clogs
-             r.Q * (r.tmax - r.tmin) >= sel.min_window_grains)
+      continue;
+    }
+    any_obstacle = any_obstacle || r.meta.shape != kUnknownShape;
+    if (r.meta.shape != kUnknownShape && // as the C_SD fit: no unknown shape, no early clogs
+        r.Q * (r.tmax - r.tmin) >= sel.min_window_grains)
       by[r.meta.shape][r.meta.W].push_back(&r);
   }
+  if (!any_obstacle)
+    throw AnalysisError("No run with an obstacle to plot against L; give --shape to `csd run`.");
   std::vector<std::string> files;
   for (const auto &[shape, ws] : by) {
     const std::string s = stem + "_" + shape;
@@ -145,8 +151,6 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
     for (auto &f : gnuplot_figure(s, b.str(), "800,800", opt))
       files.push_back(f);
   }
-  if (files.empty())
-    throw AnalysisError("No run with an obstacle to plot against L; give --shape to `csd run`.");
   return files;
 }
 

@@ -36,12 +36,12 @@ SBATCH = os.path.join(REPO, "inputs", "slurm.sbatch")
 SWEEP = os.path.join(REPO, "inputs", "sweep")
 PROGRAMS = ["munged", "mungekey", "slurmctld", "slurmd", "sbatch", "squeue", "scancel",
             "scontrol", "sinfo"]
-# index, shape, W, L, seed, vars: the smallest scenes whose window holds csd fit's 200 grains
-# (measured: bar6 W10 L3.2 400 grains discharges 191 by t = 30 at Q = 6.6 per time unit), so
-# the C_SD fit and the plots have a run to use
+# index, shape, W, L, seed, vars: small scenes whose window holds csd fit's 200 grains, so the
+# C_SD fit and the plots have a run to use (measured: bar6 W10 L3.2 seed 21, 600 grains: window
+# t = 0-46, Q = 7.3 per time unit, 335 grains; with 400 grains the window ended at t = 26, 176)
 ROWS = [(1, "bar6", "10", "3.2", 21, "tmax=45"), (2, "bar8", "10", "4.7", 22, "tmax=45"),
         (3, "none", "10", "0", 23, "tmax=45")]
-VARS = "ngrains=400 hpour=10 tchunk=2"
+VARS = "ngrains=600 hpour=14 tchunk=2"
 CANCELLED = 2  # scancel, then resubmitted
 REQUEUED = 3   # the time limit's warning (SIGUSR1 to the batch shell): requeues itself
 
@@ -359,7 +359,8 @@ def run_grid(c, cl, root, lmp, csd):
         else []
     c.check(j.get("JobState") == "COMPLETED" and j.get("ExitCode") == "0:0"
             and len(lines) == 1 + len(ROWS)
-            and all(os.path.exists(os.path.join(adir, f)) for f in ("csd.md", "csd.json")),
+            and all(os.path.exists(os.path.join(adir, f)) for f in ("csd.md", "csd.json"))
+            and any(f.startswith("q_dfdt_vs_L_") for f in plots),
             f"tables job {tables} after the array: {j.get('JobState')} exit {j.get('ExitCode')}, "
             f"runs.csv with {max(len(lines) - 1, 0)} scenes, csd.md, csd.json, "
             f"{len(plots)} plot files")

@@ -29,7 +29,7 @@ std::vector<std::string> plot_series(const Series &s, const RunResult &r, const 
                                      const PlotOptions &opt);
 // Paper Figs. 3 and 5: Q and |dF/dt| against L for each W, one figure per shape, with the
 // no-obstacle Q (runs of shape "none" at that W) as horizontal lines. Runs the C_SD fit would
-// leave out (sel: clogged soon after the opening) are not drawn.
+// leave out (sel: clogged soon after the opening) are not drawn; no files when that leaves none.
 std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::string &stem,
                                    const PlotOptions &opt, const FitSelection &sel = {});
 // Paper Figs. 4 and 6: |dF/dt| against Q (mass per time) with the fitted C_SD lines.

@@ -131,6 +131,12 @@ TEST(Plot, VsLLeavesOutTheRunsTheFitLeavesOut) {
   for (std::string line; std::getline(all, line);)
     n += !line.empty() && line[0] != '#';
   EXPECT_EQ(n, 3);
+  // every run left out: no figure (a sweep of short runs still gets its tables), not an error;
+  // no obstacle run at all is one
+  EXPECT_TRUE(csd::plot_vs_L(runs, "vsl", opt, csd::FitSelection{5000.0}).empty());
+  for (auto &r : runs)
+    r.meta.shape = "none";
+  EXPECT_THROW(csd::plot_vs_L(runs, "vsl", opt), csd::AnalysisError);
 }
 
 // The C_SD-against-bar-width figure fits each W's bars and all runs together: bars 4 d and 8 d
