@@ -106,7 +106,17 @@ void add_input_options(CLI::App *app, InputArgs &a) {
                   "no outflow for this long (time unit) ends the window as a clog")
       ->capture_default_str()
       ->check(kPositive);
-  app->add_flag("--no-break", a.no_break, "do not end the window where F(t) stops being linear");
+  app->add_option("--surface", a.series.surface,
+                  "free-surface height column (height above the obstacle's top), used when "
+                  "present; 'none' ignores it")
+      ->capture_default_str();
+  app->add_option("--surface-stop", a.window.surface_stop,
+                  "the window ends when the free surface is this high above the obstacle's "
+                  "top (length unit)")
+      ->capture_default_str()
+      ->check(kFinite);
+  app->add_flag("--no-break", a.no_break,
+                "no broken-line fits: no start or end of the window from them, no diagnostic");
   app->add_option("--exit-y", a.exit_y, "dump: exit plane height (length unit)")
       ->capture_default_str()
       ->check(kFinite);
@@ -264,6 +274,7 @@ void print_run_text(std::ostream &os, const csd::RunRow &r, const csd::Units &u)
        << g(r.dFdt_err * u.force() / tt, 2) << " " << u.force_rate_unit() << "  (naive OLS +- "
        << g(r.dFdt_err_ols * u.force() / tt, 2) << ", r = " << g(r.r_F, 3)
        << ", tau = " << g(r.tau_F, 3) << " samples)\n";
+  if (!r.diagnostic.empty()) os << "  note: " << r.diagnostic << "\n";
   if (!r.reliable)
     os << "  warning: the window spans fewer than " << csd::kMinCorrelationTimes
        << " correlation times; the errors are themselves uncertain: run longer.\n";

@@ -91,6 +91,7 @@ RunRow to_row(const RunResult &r) {
   row.clogged = r.window.clogged;
   row.start_reason = r.window.start_reason;
   row.end_reason = r.window.end_reason;
+  row.diagnostic = r.window.diagnostic;
   return row;
 }
 

@@ -42,6 +42,9 @@ Series make_series(const Table &table, const SeriesOptions &opt, const std::stri
       opt.mass.empty() ? table.find(opt.count, path) : table.find(opt.mass, path);
   s.has_force = opt.force != "none";
   const std::size_t cf = s.has_force ? table.find(opt.force, path) : 0;
+  const std::size_t ch =
+      opt.surface == "none" ? table.columns.size() : table.find_name(opt.surface);
+  const bool has_surface = ch < table.columns.size();
   const double scale_t = from_steps ? *opt.dt : 1.0;
   const double t0 = opt.t0 ? *opt.t0 : (table.rows() ? table.at(0, ct) * scale_t : 0.0);
   double prev = -INFINITY;
@@ -74,6 +77,7 @@ Series make_series(const Table &table, const SeriesOptions &opt, const std::stri
     s.t.push_back(t);
     raw_c.push_back(table.at(r, cc));
     raw_f.push_back(s.has_force ? table.at(r, cf) : 0.0);
+    if (has_surface) s.surface.push_back(table.at(r, ch));
     s.lines.push_back(table.lines[r]);
   }
   if (s.t.size() < 3)

@@ -155,6 +155,7 @@ RunRow row_from_json(const json &j, const std::string &path) {
     r.clogged = j.value("clogged", false);
     r.start_reason = j.value("start_reason", std::string());
     r.end_reason = j.value("end_reason", std::string());
+    r.diagnostic = j.value("diagnostic", std::string());
   } catch (const json::exception &e) {
     throw ParseError(path, 0,
                      std::string("a run record lacks a field or has a wrong type (") + e.what() +
@@ -222,6 +223,7 @@ json run_json(const RunRow &r, const Units &u) {
   j["clogged"] = r.clogged;
   j["start_reason"] = r.start_reason;
   j["end_reason"] = r.end_reason;
+  if (!r.diagnostic.empty()) j["diagnostic"] = r.diagnostic;
   j["unit_Q"] = u.flow_unit();
   j["unit_Q_mass"] = u.mass_flow_unit();
   j["unit_dFdt"] = u.force_rate_unit();

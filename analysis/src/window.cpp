@@ -160,15 +160,25 @@ std::size_t force_start(const Series &s, std::size_t b, std::size_t e, const Win
   return accept ? b + h.j : b;
 }
 
-// End of the linear decrease of F in the second half of [b, e), or e.
-std::size_t force_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
+// End of the linear decrease of F in the second half of [b, e), or e; sigma is the bend's
+// significance, c / se_c.
+std::size_t force_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt,
+                      double &sigma) {
   const std::size_t n = e - b, seg = min_segment(n, opt);
   if (n < 4 * seg) return e;
   const Hinge h = hinge_fit(s, s.F, b, e, n / 2, n - seg + 1);
+  sigma = std::fabs(h.c) / h.se_c;
   const bool accept = h.found && h.b < 0 &&
                       std::fabs(h.b + h.c) < opt.break_ratio * std::fabs(h.b) &&
-                      std::fabs(h.c) > opt.break_sigma * h.se_c;
+                      sigma > opt.break_sigma;
   return accept ? b + h.j : e;
+}
+
+// One past the last sample before the free surface comes down to surface_stop, or e.
+std::size_t surface_end(const Series &s, std::size_t b, std::size_t e, double stop) {
+  for (std::size_t i = b; i < e; ++i)
+    if (s.surface[i] <= stop) return i + 1;
+  return e;
 }
 
 // End of the steady outflow in the second half of [b, e), or e: as the silo empties the flow
@@ -217,26 +227,41 @@ Window find_window(const Series &s, const WindowOptions &opt) {
           "clog or empty silo: no outflow for " + num(opt.clog_time) + " after t = " + num(since);
     }
   }
+  const bool measured = !s.surface.empty();
+  const std::string old_rule = " (broken-line rule: the series has no surface height)";
   if (!opt.tmin) {
     w.begin = startup_end(s, w.begin, w.end, opt, w.start_reason);
-    if (opt.detect_break && s.has_force) {
+    if (opt.detect_break && s.has_force && !measured) {
       const std::size_t b = force_start(s, w.begin, w.end, opt);
       if (b > w.begin) {
         w.begin = b;
-        w.start_reason = "start of the linear decrease of F(t) (start-up transient of the load)";
+        w.start_reason = "start of the linear decrease of F(t)" + old_rule;
       }
     }
   }
+  if (!opt.tmax && measured && s.has_force) {
+    const std::size_t es = surface_end(s, w.begin, w.end, opt.surface_stop);
+    if (es < w.end) {
+      w.end = es;
+      w.end_reason = "the free surface comes down to " + num(opt.surface_stop) +
+                     " above the obstacle's top (measured)";
+    }
+  }
   if (!opt.tmax && opt.detect_break) {
-    const std::size_t ef = s.has_force ? force_end(s, w.begin, w.end, opt) : w.end;
+    double sigma = 0;
+    const std::size_t ef = s.has_force ? force_end(s, w.begin, w.end, opt, sigma) : w.end;
     const std::size_t eq = flow_end(s, w.begin, w.end, opt);
-    if (ef < w.end && ef <= eq) {
+    if (!measured && ef < w.end && ef <= eq) {
       w.end = ef;
-      w.end_reason = "F(t) stops being linear (pile surface reaches the obstacle)";
+      w.end_reason = "F(t) stops being linear" + old_rule;
     } else if (eq < w.end) {
       w.end = eq;
       w.end_reason = "the outflow slows down (the silo is emptying)";
     }
+    if (measured && ef < w.end)
+      w.diagnostic =
+          "F(t) bends at t = " + num(s.t[ef]) + " (" + num(sigma) +
+          " sigma, broken-line fit), before the window's end at t = " + num(s.t[w.end - 1]);
   }
   if (w.end <= w.begin + 2)
     throw AnalysisError(s.source + ": the steady window found holds fewer than 3 points; "

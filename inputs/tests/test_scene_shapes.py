@@ -12,7 +12,10 @@ soft grains, W = 6, L = 3.2, tmax = 4 (two chunks). Checks, per case:
     envelope point L above the exit plane (to 1e-9), the envelope width and height of the
     shape and is centred at x = 17; none has no obstacle grain; no lid grain (type 4) left;
   - scene.series.txt: the header names the scene, the columns are TimeStep v_time f_out[1]
-    f_out[2] + 4 obstacle columns (f_obs[1..4]; v_noobs_* for none, all zero), the first row
+    f_out[2] + 4 obstacle columns (f_obs[1..4]; v_noobs_* for none, all zero) + v_hsurf (the
+    free surface above the obstacle's top: never rising by a grain; at the opening, obstacle
+    top + v_hsurf is the same pile top in every scene to 1.5 d, and an obstacle with v_hsurf 0
+    reaches above it), the first row
     is step 0 at time 0 with nothing counted, time = step*dt, rows every tout = 0.1, the
     count never decreases and grains have left (count > 0) by the end;
   - grains touch the obstacle (f_obs[4] > 0 with a non-zero force) unless none;
@@ -81,6 +84,7 @@ def check_profiles(c, d, shape, style):
 def main():
     lmp = find_lmp()
     c = Checks("test_scene_shapes")
+    surface = {}  # name -> (obstacle top, v_hsurf at the opening)
     root = workdir("silo-shapes-")
     c.cleanup.append(root)
     print(f"work directory {root}; LAMMPS {lmp}")
@@ -139,7 +143,7 @@ def main():
         header, cols, rows = read_series(os.path.join(d, "scene.series.txt"))
         want = ["TimeStep", "v_time", "f_out[1]", "f_out[2]"] + (
             ["v_noobs_fx", "v_noobs_fy", "v_noobs_tz", "v_noobs_nc"] if style == "none"
-            else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"])
+            else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"]) + ["v_hsurf"]
         c.check(cols == want, f"{name}: series columns {' '.join(cols or [])}")
         fields = " ".join(f"{k}={v}" for k, v in ({"bar_thick": "1", "ell_centres": "0"} |
                                                    extra).items())
@@ -157,6 +161,15 @@ def main():
         counts = [r[2] for r in rows]
         c.check(all(b >= a for a, b in zip(counts, counts[1:])) and counts[-1] > 0,
                 f"{name}: discharge started: {counts[-1]:g} grains out, count never decreases")
+        # the free surface above the obstacle's top only comes down (within a grain's rattling)
+        # as the silo discharges; its height at the opening is compared across the scenes below
+        hs = [r[8] for r in rows]
+        c.check(hs and all(b <= a + 1 for a, b in zip(hs, hs[1:])),
+                f"{name}: free surface {hs[0]:.4g} above the obstacle's top at the opening, "
+                f"{hs[-1]:.4g} at the end, never rising by a grain" if hs else
+                f"{name}: no surface height")
+        if hs:
+            surface[name] = (YEXIT + 0.5 if style == "none" else hi, hs[0])
         check_profiles(c, d, shape, style)
         if style == "none":
             c.check(all(r[4:8] == [0, 0, 0, 0] for r in rows), f"{name}: obstacle columns 0")
@@ -166,6 +179,17 @@ def main():
                     f"{len(touched)} of {len(rows)} rows (first: F = ({touched[0][4]:.4g}, "
                     f"{touched[0][5]:.4g}), {touched[0][7]:g} in contact)" if touched else
                     f"{name}: no grain ever touches the obstacle")
+    # Every scene holds the same grains, so the pile's top (obstacle top + v_hsurf, where the
+    # pile covers the obstacle) is the same to within what the obstacle displaces (1.5 d), and
+    # where v_hsurf is 0 the obstacle reaches above that top.
+    covered = sorted(top + h for top, h in surface.values() if h > 0)
+    if covered:
+        pile = covered[len(covered) // 2]
+        for name, (top, h) in surface.items():
+            c.check(abs(top + h - pile) < 1.5 if h > 0 else top > pile - 1.5,
+                    f"{name}: obstacle top {top:.4g}, free surface {h:.4g} above it: pile top "
+                    f"{top + h:.4g}" + (" (obstacle not covered)" if h == 0 else "") +
+                    f", median pile top {pile:.4g}")
     c.done()
 
 

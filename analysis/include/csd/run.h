@@ -52,6 +52,7 @@ struct RunRow {
   double tau_F = 1;                                         // samples
   bool has_force = true, reliable = true, clogged = false;
   std::string start_reason, end_reason;
+  std::string diagnostic; // Window::diagnostic; not in the CSV table
   double Q_mass() const { return Q * mass_per_grain; }
   double Q_mass_err() const { return Q_err * mass_per_grain; }
 };

@@ -27,6 +27,9 @@ struct Series {
   std::vector<double> M;          // discharged mass since t0 = grains * mass per grain (rho d^3)
   std::vector<double> F;          // load difference f(t) - f(t0), force unit (rho d^3 g)
   std::vector<std::size_t> lines; // source line of every point
+  // Height of the pile's free surface above the obstacle's top at its centre line (length unit,
+  // d); empty when the file has no such column (series written before in.silo measured it).
+  std::vector<double> surface;
   double mass_per_grain = kGrainMass;
   int force_sign = -1; // s above
   bool has_force = true;
@@ -34,10 +37,12 @@ struct Series {
 
 struct SeriesOptions {
   std::string time; // column name or 1-based index; empty = auto (v_time, v_t, time, Time)
-  std::string count = "f_out[1]"; // cumulative grains counted
-  std::string mass;               // cumulative mass column; when set, used instead of count * mass
-  std::string force = "f_obs[2]"; // obstacle force component; "none" for flow rate only
-  std::optional<double> dt;       // time per TimeStep when there is no time column
+  std::string count = "f_out[1]";  // cumulative grains counted
+  std::string mass;                // cumulative mass column; when set, used instead of count * mass
+  std::string force = "f_obs[2]";  // obstacle force component; "none" for flow rate only
+  std::string surface = "v_hsurf"; // free-surface height above the obstacle; used if present,
+                                   // "none" ignores it
+  std::optional<double> dt;        // time per TimeStep when there is no time column
   double mass_per_grain = kGrainMass;
   std::optional<double> t0; // exit opening; default: the first row
   int force_sign = 0;       // 0 = automatic (see above), else +1 or -1

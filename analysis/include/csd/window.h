@@ -1,14 +1,19 @@
-// The steady part of a discharge, found automatically (and overridable):
-//  - start: the start-up transient is dropped. The outflow is binned (bins holding about
-//    min_grains_per_bin grains each) and the window starts at the first of two consecutive
-//    bins whose rate is within startup_sigma Poisson standard deviations of the median rate.
-//  - end: the earlier of (a) a clog or an empty silo: the last outflow before clog_time passes
-//    without any, and (b) the point where F(t) stops being linear because the pile's surface has
-//    reached the obstacle: a broken-line fit F = a + b t + c max(0, t - t_b), accepted when the
-//    slope after t_b has fallen below break_ratio of the slope before (in magnitude) and c is
-//    break_sigma standard errors from zero (autocorrelation-inflated); and (c) the point where
-//    the outflow slows to below break_ratio of its rate as the silo empties (the same fit on the
-//    count), whichever of (b) and (c) comes first.
+// The steady part of a discharge, found automatically (and overridable), from the physics of
+// the discharge rather than from the noise of the load:
+//  - start: the start-up transient of the outflow is dropped, from the count alone. The outflow
+//    is binned (bins holding about min_grains_per_bin grains each) and the window starts at the
+//    first of two consecutive bins whose rate is within startup_sigma Poisson standard
+//    deviations of the median rate.
+//  - end: the earliest of (a) a clog or an empty silo: the last outflow before clog_time passes
+//    without any; (b) the free surface of the pile, measured at the obstacle's centre line
+//    (Series::surface), coming down to surface_stop above the obstacle's top, where the paper's
+//    linear decrease of the load ends; (c) the outflow slowing to below break_ratio of its rate
+//    as the silo empties: a broken-line fit of the count, y = a + b t + c max(0, t - t_b),
+//    accepted when c is break_sigma standard errors from zero (autocorrelation-inflated).
+//  - The same broken-line fit of F(t) is a diagnostic only (Window::diagnostic names the time
+//    and the significance of a bend inside the window). A series without the surface height
+//    (written before in.silo measured it) falls back to it as the rule for the start of the
+//    load's decrease and the end (b), and its start_reason/end_reason say so.
 #pragma once
 
 #include "csd/series.h"
@@ -27,12 +32,16 @@ struct WindowOptions {
   double break_ratio = 0.5;
   double break_sigma = 3;
   double min_tail_fraction = 0.1; // a break needs at least this fraction of points after it
+  // (b) above: the window ends when the free surface is this high above the obstacle's top
+  // (length unit, d): about two grain layers, where the surface reaches the obstacle
+  double surface_stop = 2.0;
 };
 
 struct Window {
   double tmin = 0, tmax = 0;      // time unit of the input
   std::size_t begin = 0, end = 0; // index range [begin, end) into the series
   std::string start_reason, end_reason;
+  std::string diagnostic; // a bend of F(t) inside the window (time, significance), or empty
   bool clogged = false;
 };
 

@@ -164,6 +164,19 @@ TEST(Series, SignConventionAndT0) {
   EXPECT_NEAR(s.M[2], 4 * csd::kGrainMass, 1e-15);
 }
 
+// in.silo's v_hsurf column becomes Series::surface, read from t0 on like the other columns;
+// --surface none (or a file without it) leaves it empty.
+TEST(Series, SurfaceHeightColumn) {
+  TempFile tf("# TimeStep v_time f_out[1] f_obs[2] v_hsurf\n0 0 0 -9 30\n10 1 1 -8 29.5\n"
+              "20 2 3 -7 28\n30 3 5 -6 26.25\n");
+  const auto t = csd::merge_blocks(csd::read_avetime(tf.path()));
+  csd::SeriesOptions o;
+  o.t0 = 1.0;
+  EXPECT_EQ(csd::make_series(t, o, tf.path()).surface, (std::vector<double>{29.5, 28, 26.25}));
+  o.surface = "none";
+  EXPECT_TRUE(csd::make_series(t, o, tf.path()).surface.empty());
+}
+
 TEST(Series, TooFewPoints) {
   TempFile tf(std::string(kHeader) + "0 0 0 0 0 -9\n10 1 1 0.5 0 -10\n");
   const auto t = csd::merge_blocks(csd::read_avetime(tf.path()));

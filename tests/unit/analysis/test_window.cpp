@@ -54,8 +54,31 @@ TEST(Window, EndsWhereTheLoadStopsDecreasing) {
   EXPECT_FALSE(w.clogged);
   EXPECT_NEAR(w.tmax, 70, 1.0);
   EXPECT_NE(w.end_reason.find("stops being linear"), std::string::npos);
+  EXPECT_NE(w.end_reason.find("no surface height"), std::string::npos) << w.end_reason;
   const auto r = csd::analyse_span(s, w, {});
   EXPECT_NEAR(r.force.slope, -2, 3 * r.force.slope_err);
+}
+
+// With the free surface measured, the window ends where it comes down to surface_stop above the
+// obstacle (here 40 - 0.5 t reaches 2 at t = 76), not where the noisy load bends (t = 60): the
+// bend is named, as a diagnostic, with its time.
+TEST(Window, MeasuredSurfaceEndsTheWindow) {
+  auto s = discharge(10, 2, 1e9, 2, 60, 0.5, 2);
+  for (double t : s.t)
+    s.surface.push_back(40 - 0.5 * t);
+  const auto w = csd::find_window(s, {});
+  // the first sample at or below the stop height ends it: within one output interval (0.05; the
+  // synthetic times accumulate round-off)
+  EXPECT_NEAR(w.tmax, 76, 0.05 + 1e-9);
+  EXPECT_NE(w.end_reason.find("free surface comes down to 2"), std::string::npos) << w.end_reason;
+  EXPECT_NE(w.diagnostic.find("F(t) bends at t = 6"), std::string::npos) << w.diagnostic;
+  csd::WindowOptions o;
+  o.surface_stop = 10; // 40 - 0.5 t = 10 at t = 60
+  EXPECT_NEAR(csd::find_window(s, o).tmax, 60, 0.05 + 1e-9);
+  // a straight load: no bend to report
+  auto straight = discharge(10, 2, 1e9, 2, 1e9, 0.5, 3);
+  straight.surface = s.surface;
+  EXPECT_EQ(csd::find_window(straight, {}).diagnostic, "");
 }
 
 TEST(Window, StraightLoadIsNotCut) {
