@@ -128,7 +128,7 @@ variant() { # name, the variant's label, the defaults' label
 # the variants the report shows (@VARIANT NAME@): the variant's label|the defaults' label
 declare -A variants=([kn2e8]="kn = 2e8|kn = 2e5" [thick2]="2 d thick|1 d thick"
   [thick4]="4 d thick|1 d thick" [ellcentres]="centres 4.62 d|envelope 4.62 d"
-  [seeds]="other seeds|the grid's seed")
+  [seeds]="other seeds|the grid's seed" [pair2d]="2d kernel, in.silo now|stock kernel, earlier")
 
 # C_SD of the bars against their width, from the series of csd plot's csd_vs_width.dat
 width="(fewer than two bar widths fitted)"
@@ -176,6 +176,8 @@ while IFS= read -r line; do
           exit 2; }
       variant "$v" "${variants[$v]%%|*}" "${variants[$v]#*|}" ;;
     @WIDTH@) printf '%s\n' "$width" ;;
+    @PAIR2D_IDENTITY@) awk -F, 'FNR > 1 {printf "* %s: %d of %d rows identical%s\n", $1, $3, $2,
+        ($4 ? ", and the header" : "; the headers differ")}' "$res/pair2d-identity.csv" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;
     @EXCLUDED@) printf '%s\n' "$excluded" ;;

@@ -6,6 +6,7 @@
 //                 --np1 LOG --np2 LOG --partitions LOG0 LOG1 --series C.series B.series A.series
 //                 --instructions IR_PLUGIN IR_STOCK IR_PLUGIN_FIXES STEPS
 //                 --pair-instructions IR_STOCK_PAIR IR_2D_PAIR --load "L1 L5 L15" "L1 L5 L15" CORES
+//                 --message US_8B US_4KB   (pingpong: one-way MPI message time, microseconds)
 // The instruction counts (callgrind, time-step loop only) give ratios that do not depend on the
 // machine's load; the wall times are what a user sees, with the load average before and after.
 // The series (fix ave/time: time, outflow, Fy) give each scene's discharge and mean load.
@@ -29,15 +30,18 @@ struct Speed {
   long steps = 0, atoms = 0;             // steps run, atoms at the end
   double time_units = 0;                 // simulated time (sqrt(d/g))
   std::map<std::string, double> percent; // timing breakdown, % of the loop
+  std::map<std::string, double> min;     // timing breakdown, least over the ranks (s)
 };
 
 // The benchmark run of a log: its last run (the discharge; read_restart logs have one).
 Speed speed_of(const std::string &log, double dt) {
   const csd::LogFile f = csd::read_log(log);
   const csd::LogRun &r = f.runs.back();
-  Speed s{r.loop_seconds, r.steps, r.atoms, r.steps * dt, {}};
-  for (const auto &row : r.timing)
+  Speed s{r.loop_seconds, r.steps, r.atoms, r.steps * dt, {}, {}};
+  for (const auto &row : r.timing) {
     s.percent[row.section] = row.percent;
+    s.min[row.section] = row.min;
+  }
   return s;
 }
 
@@ -85,7 +89,7 @@ int main(int argc, char **argv) {
     std::cerr << "usage: bench_summary OUT.json DT PLUGIN_FIX_SHARE A.log C.log B.log ... --np1 "
                  "LOG --np2 LOG --partitions LOG0 LOG1 --series C.series B.series A.series "
                  "--instructions IR_C IR_B IR_FIXES STEPS --pair-instructions IR_STOCK IR_2D "
-                 "--load START END CORES\n";
+                 "--load START END CORES --message US_8B US_4KB\n";
     return 2;
   }
   const std::string out = a[0];
@@ -167,7 +171,14 @@ int main(int argc, char **argv) {
                       {"two_partitions_throughput_vs_one_rank",
                        (p0.time_units / p0.seconds + p1.time_units / p1.seconds) / single},
                       {"np1_breakdown", np1.percent},
-                      {"np2_breakdown", np2.percent}};
+                      {"np2_breakdown", np2.percent},
+                      {"np1_us_per_step", 1e6 * np1.seconds / double(np1.steps)},
+                      {"np2_us_per_step", 1e6 * np2.seconds / double(np2.steps)},
+                      // the rank that waited least: the halo exchanges themselves
+                      {"np2_comm_min_us_per_step", 1e6 * np2.min.at("Comm") / double(np2.steps)},
+                      {"mpi_message_us",
+                       {{"8_bytes", std::stod(value_after("--message", 1))},
+                        {"4096_bytes", std::stod(value_after("--message", 2))}}}};
   std::ofstream(out) << j.dump(2) << "\n";
   std::cout << j.dump(2) << "\n";
   return 0;

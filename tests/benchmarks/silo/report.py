@@ -45,7 +45,35 @@ NUMBERS = {
     "load_end": " / ".join("{:.2f}".format(x) for x in load["end_1_5_15_min"]),
     "cores": str(load["cores"]),
     "fix_share": "{:.2f} %".format(100 * j["plugin_fix_share_instructions"]),
+    "np1_us": "{:.1f}".format(j["np1_us_per_step"]),
+    "np2_us": "{:.1f}".format(j["np2_us_per_step"]),
+    "comm_min_us": "{:.1f}".format(j["np2_comm_min_us_per_step"]),
+    "msg8_us": "{:.2f}".format(j["mpi_message_us"]["8_bytes"]),
+    "msg4k_us": "{:.2f}".format(j["mpi_message_us"]["4096_bytes"]),
+    # 2 ranks with no imbalance and the measured halo time: half the 1-rank step plus the halo
+    "np2_bound": "{:.2f}".format(j["np1_us_per_step"] /
+                                 (0.5 * j["np1_us_per_step"] + j["np2_comm_min_us_per_step"])),
 }
+bound = float(NUMBERS["np2_bound"])
+if j["mpi_np2_speedup"] >= GOALS["mpi_np2_speedup"]:
+    NUMBERS["mpi_reason"] = "The measured ratio meets the goal of {}x.".format(
+        GOALS["mpi_np2_speedup"])
+elif bound < GOALS["mpi_np2_speedup"]:
+    NUMBERS["mpi_reason"] = (
+        "The goal of {}x is out of reach on this machine for that reason, not from the grid "
+        "(each rank holds half the grains): for 1900 grains a step is too short for the halo's "
+        "fixed cost. A scene with more grains per rank amortises it.").format(
+        GOALS["mpi_np2_speedup"])
+else:
+    NUMBERS["mpi_reason"] = (
+        "The bound is above the goal of {}x: the imbalance between the ranks keeps the measured "
+        "ratio below it.").format(GOALS["mpi_np2_speedup"])
+# the 2d kernel against the stock one in inputs/in.silo: same_series.py's table
+ident = [line.split(",") for line in
+         (top / "docs/results/pair2d-identity.csv").read_text().splitlines()[1:]]
+NUMBERS["identity"] = "; ".join(f"{s}: {same} of {rows} rows identical" +
+                                ("" if h == "1" else " (headers differ)")
+                                for s, rows, same, h in ident)
 # ratios with four decimals (a goal's verdict must not hang on the rounding), mean loads with
 # four, grain counts whole, under the json's own names
 for key in ("speedup_vs_stock", "speedup_vs_stock_pair", "speedup_vs_stock_instructions",

@@ -95,6 +95,12 @@ ir_pair_2d=$(ir_of "$work/cg.C.txt" 'PairGranHertzHistory2d::')
 echo "bench: loop instructions ($cg_steps steps): plugin $ir_plugin, stock $ir_stock, plugin fixes $ir_fixes; pair: stock $ir_pair_stock, 2d $ir_pair_2d" >&2
 head -n 30 "$work/cg.C.txt" | tail -n 14 >&2
 
+# the one-way time of an MPI message between the two ranks: small, and a halo's size
+pp=$build/tests/benchmarks/silo/pingpong
+msg8=$(mpirun --oversubscribe -np 2 "$pp" 8 20000)
+msg4k=$(mpirun --oversubscribe -np 2 "$pp" 4096 20000)
+echo "bench: MPI message one way: $msg8 us (8 bytes), $msg4k us (4096 bytes)" >&2
+
 load_end=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "bench: uptime at the end: $(uptime)" >&2
 "$build/tests/benchmarks/silo/bench_summary" "$top/docs/results/performance.json" "$dt" "$share" \
@@ -103,6 +109,6 @@ echo "bench: uptime at the end: $(uptime)" >&2
   --series "$work/C1.series.txt" "$work/B1.series.txt" "$work/A1.series.txt" \
   --instructions "$ir_plugin" "$ir_stock" "$ir_fixes" "$cg_steps" \
   --pair-instructions "$ir_pair_stock" "$ir_pair_2d" \
-  --load "$load_start" "$load_end" "$(nproc)"
+  --load "$load_start" "$load_end" "$(nproc)" --message "$msg8" "$msg4k"
 python3 "$here/report.py"
 echo "bench: logs and profiles in $work" >&2
