@@ -27,13 +27,14 @@ add_library(csd STATIC
   src/convergence.cpp
   src/profile.cpp
   src/beverloo.cpp
-  src/avalanche.cpp)
+  src/avalanche.cpp
+  src/replicas.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen)
 silo_warnings(csd)
 
-add_executable(csd_cli cli/main.cpp cli/avalanches.cpp)
+add_executable(csd_cli cli/main.cpp cli/avalanches.cpp cli/replicas.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
 target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
 silo_warnings(csd_cli)

@@ -1,6 +1,7 @@
 // csd: from LAMMPS output (fix ave/time series, dump custom, log.lammps) to Q, dF/dt and C_SD.
 // A thin layer over the csd library: option parsing, reading, printing.
 #include "avalanches.h"
+#include "replicas.h"
 
 #include "csd/avetime.h"
 #include "csd/beverloo.h"
@@ -741,6 +742,8 @@ int main(int argc, char **argv) {
 
   csdcli::AvalancheOptions aval_opt;
   auto *aval = csdcli::add_avalanches(app, aval_opt);
+  csdcli::ReplicaOptions rep_opt;
+  auto *reps = csdcli::add_replicas(app, rep_opt);
 
   try {
     app.parse(argc, argv);
@@ -750,6 +753,7 @@ int main(int argc, char **argv) {
   }
   try {
     if (*aval) return csdcli::cmd_avalanches(aval_opt);
+    if (*reps) return csdcli::cmd_replicas(rep_opt);
     if (*run)
       return cmd_run(run_args, run_json, run_csv, run_md, run_si, run_plot, run_nognu, run_out);
     if (*prof || *ex) {

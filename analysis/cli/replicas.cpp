@@ -1,0 +1,76 @@
+// csd replicas: the spread of replica runs against the errors csd run quotes.
+#include "replicas.h"
+
+#include "csd/errors.h"
+#include "csd/replicas.h"
+#include "csd/table.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace csdcli {
+
+CLI::App *add_replicas(CLI::App &app, ReplicaOptions &opt) {
+  auto *c = app.add_subcommand(
+      "replicas",
+      "Replicas (runs of one shape, W and L with other seeds, from csd run --csv/--json): the "
+      "spread of Q, dF/dt and the per-run C_SD against their quoted errors; pull_sd = 1 when "
+      "the errors are right (csd/replicas.h)");
+  c->add_option("runs", opt.files, "per-run CSV or JSON files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--g", opt.g, "gravity in the input's units")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--min-grains", opt.sel.min_window_grains,
+                "leave out runs whose window discharged fewer grains, as csd fit does")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--min-runs", opt.min_runs, "scenes with fewer replicas are not listed")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{2}, std::size_t{1000000}));
+  c->add_flag("--csv", opt.csv, "CSV (docs/results/replicas.csv) instead of Markdown");
+  c->add_option("-o,--output", opt.out, "write to this file instead of stdout");
+  return c;
+}
+
+int cmd_replicas(const ReplicaOptions &opt) {
+  std::vector<csd::RunRow> rows;
+  for (const auto &f : opt.files)
+    for (auto &r : csd::read_runs(f))
+      rows.push_back(std::move(r));
+  const auto sets = csd::replica_sets(rows, opt.g, opt.sel, opt.min_runs);
+  if (sets.empty())
+    throw csd::AnalysisError("No scene (shape, W, L) has " + std::to_string(opt.min_runs) +
+                             " or more runs that enter a C_SD fit; run replicas (inputs/sweep "
+                             "--replicas K) or lower --min-runs.");
+  std::ofstream file;
+  if (!opt.out.empty()) {
+    file.open(opt.out);
+    if (!file) throw csd::InputError("Cannot write " + opt.out + "; check the directory exists.");
+  }
+  std::ostream &os = opt.out.empty() ? std::cout : file;
+  if (opt.csv) {
+    os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,q_mean,q_sd,"
+          "q_err_median,q_pull_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd\n";
+    for (const auto &s : sets)
+      os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
+                        "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+                        s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
+                        s.csd.pull_sd, s.csd.pull_sd_err, s.Q.mean, s.Q.sd, s.Q.err_median,
+                        s.Q.pull_sd, s.dFdt.mean, s.dFdt.sd, s.dFdt.err_median, s.dFdt.pull_sd);
+    return 0;
+  }
+  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | Q pull sd | dF/dt "
+        "pull sd |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto &s : sets)
+    os << fmt::format("| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
+                      "{:.2f} | {:.2f} |\n",
+                      s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
+                      s.csd.pull_sd, s.csd.pull_sd_err, s.Q.pull_sd, s.dFdt.pull_sd);
+  return 0;
+}
+
+} // namespace csdcli

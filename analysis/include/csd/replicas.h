@@ -1,0 +1,54 @@
+// Replicas: runs of one scene (shape, W, L) that differ only in the seed, i.e. in the packing.
+// Their spread tests the errors `csd run` quotes: if the errors are right, the pulls
+// (value - mean) / error have a standard deviation of 1 over the replicas.
+//
+// The mean is the plain mean of the n replicas, so a residual x_i - mean has the variance
+//   Var_i = s_i^2 (1 - 2/n) + (1/n^2) sum_j s_j^2
+// (s_i the quoted errors), not s_i^2; the pull is the residual over sqrt(Var_i), which makes
+// E[pull_i^2] = 1 exactly for Gaussian errors that are right, whatever n and the s_i.
+#pragma once
+
+#include "csd/csdfit.h"
+#include "csd/run.h"
+
+#include <string>
+#include <vector>
+
+namespace csd {
+
+struct Spread {
+  std::size_t n = 0;
+  double mean = 0;        // plain mean of the values (unit of the quantity)
+  double sd = 0;          // their sample standard deviation (n - 1)
+  double err_median = 0;  // median of the quoted errors
+  double pull_sd = 0;     // sqrt(mean of pull_i^2), pulls as above: 1 when the errors are right
+  double pull_sd_err = 0; // its statistical error for Gaussian pulls, pull_sd / sqrt(2 n)
+};
+
+// Throws std::invalid_argument for fewer than 2 values, sizes that differ, or an error that is
+// not positive and finite.
+Spread spread(const std::vector<double> &values, const std::vector<double> &errors);
+
+// One run's C_SD = |dF/dt| / (g Q_mass) and its error, the errors of dF/dt and Q combined
+// (independent: the load and the count are separate measurements of the run).
+struct RunCsd {
+  double csd = 0, err = 0; // dimensionless
+};
+RunCsd run_csd(const RunRow &r, double g = 1.0);
+
+struct ReplicaSet {
+  std::string shape;
+  double W = 0, L = 0;              // d
+  std::vector<std::string> sources; // the replicas' runs
+  Spread Q;                         // grains per time unit
+  Spread dFdt;                      // force per time unit (signed, as csd run gives it)
+  Spread csd;                       // dimensionless
+};
+
+// Groups the runs that enter a C_SD fit (a force, a known shape other than "none", and `sel`'s
+// minimum of grains in the window) by (shape, W, L) and returns the groups of at least
+// min_runs replicas, in the order of their first run.
+std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g = 1.0,
+                                     const FitSelection &sel = {}, std::size_t min_runs = 3);
+
+} // namespace csd

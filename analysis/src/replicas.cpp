@@ -1,0 +1,91 @@
+#include "csd/replicas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+namespace csd {
+
+Spread spread(const std::vector<double> &values, const std::vector<double> &errors) {
+  const std::size_t n = values.size();
+  if (n < 2)
+    throw std::invalid_argument("A spread needs at least 2 replicas; got " + std::to_string(n) +
+                                ".");
+  if (errors.size() != n)
+    throw std::invalid_argument("Replica values and errors differ in number (" + std::to_string(n) +
+                                " and " + std::to_string(errors.size()) + ").");
+  Spread s;
+  s.n = n;
+  const double dn = static_cast<double>(n);
+  double sum_var = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(errors[i] > 0) || !std::isfinite(errors[i]))
+      throw std::invalid_argument("Replica " + std::to_string(i + 1) + " has the error " +
+                                  std::to_string(errors[i]) +
+                                  "; every error must be positive and finite.");
+    s.mean += values[i] / dn;
+    sum_var += errors[i] * errors[i];
+  }
+  double ss = 0, pp = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = values[i] - s.mean;
+    const double var = errors[i] * errors[i] * (1 - 2 / dn) + sum_var / (dn * dn);
+    ss += r * r;
+    pp += r * r / var;
+  }
+  s.sd = std::sqrt(ss / (dn - 1));
+  s.pull_sd = std::sqrt(pp / dn);
+  s.pull_sd_err = s.pull_sd / std::sqrt(2 * dn);
+  std::vector<double> e = errors;
+  std::sort(e.begin(), e.end());
+  s.err_median = n % 2 ? e[n / 2] : 0.5 * (e[n / 2 - 1] + e[n / 2]);
+  return s;
+}
+
+RunCsd run_csd(const RunRow &r, double g) {
+  const double q = g * r.Q_mass();
+  const double c = std::fabs(r.dFdt) / q;
+  const double rel_f = r.dFdt_err / std::fabs(r.dFdt), rel_q = r.Q_err / r.Q;
+  return {c, c * std::hypot(rel_f, rel_q)};
+}
+
+std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
+                                     const FitSelection &sel, std::size_t min_runs) {
+  std::map<std::tuple<std::string, double, double>, std::vector<const RunRow *>> groups;
+  std::vector<std::tuple<std::string, double, double>> order;
+  for (const auto &r : runs) {
+    if (!r.has_force || r.meta.shape == "none" || r.meta.shape == kUnknownShape ||
+        r.Q * (r.tmax - r.tmin) < sel.min_window_grains)
+      continue;
+    const auto key = std::make_tuple(r.meta.shape, r.meta.W, r.meta.L);
+    if (groups[key].empty()) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  std::vector<ReplicaSet> out;
+  for (const auto &key : order) {
+    const auto &rs = groups[key];
+    if (rs.size() < std::max<std::size_t>(min_runs, 2)) continue;
+    ReplicaSet set;
+    std::tie(set.shape, set.W, set.L) = key;
+    std::vector<double> q, qe, f, fe, c, ce;
+    for (const RunRow *r : rs) {
+      set.sources.push_back(r->source);
+      q.push_back(r->Q);
+      qe.push_back(r->Q_err);
+      f.push_back(r->dFdt);
+      fe.push_back(r->dFdt_err);
+      const RunCsd rc = run_csd(*r, g);
+      c.push_back(rc.csd);
+      ce.push_back(rc.err);
+    }
+    set.Q = spread(q, qe);
+    set.dFdt = spread(f, fe);
+    set.csd = spread(c, ce);
+    out.push_back(std::move(set));
+  }
+  return out;
+}
+
+} // namespace csd

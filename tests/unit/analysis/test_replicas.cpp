@@ -1,0 +1,86 @@
+// Replica spreads: the pull of a replica about the plain mean, with the mean's own error taken
+// out, and the grouping of runs into scenes.
+#include "csd/replicas.h"
+
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+using csdtest::expect_error;
+
+// Three replicas 1, 2, 3 with errors 1: residuals -1, 0, 1, each of variance 1 - 1/3 about the
+// mean, so the pulls' mean square is (1.5 + 0 + 1.5) / 3 = 1 exactly.
+TEST(Spread, EqualErrorsExact) {
+  const auto s = csd::spread({1, 2, 3}, {1, 1, 1});
+  EXPECT_EQ(s.n, 3u);
+  EXPECT_DOUBLE_EQ(s.mean, 2);
+  EXPECT_DOUBLE_EQ(s.sd, 1);
+  EXPECT_DOUBLE_EQ(s.err_median, 1);
+  EXPECT_DOUBLE_EQ(s.pull_sd, 1);
+  EXPECT_DOUBLE_EQ(s.pull_sd_err, 1 / std::sqrt(6.0));
+  // errors twice too large: pulls half as wide
+  EXPECT_DOUBLE_EQ(csd::spread({1, 2, 3}, {2, 2, 2}).pull_sd, 0.5);
+  EXPECT_DOUBLE_EQ(csd::spread({1, 2, 3, 4}, {1, 3, 2, 5}).err_median, 2.5);
+}
+
+// Gaussian replicas with unequal errors that are right: the mean of pull_sd^2 over many sets is
+// 1. 20000 sets of 5; the tolerance is 4 standard errors of that mean (estimated from the sets).
+TEST(Spread, RightErrorsGivePullOne) {
+  const std::vector<double> err{0.5, 1, 1, 2, 3};
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  const int sets = 20000;
+  double m = 0, m2 = 0;
+  for (int k = 0; k < sets; ++k) {
+    std::vector<double> x;
+    for (double e : err)
+      x.push_back(10 + e * g(rng));
+    const double p2 = std::pow(csd::spread(x, err).pull_sd, 2);
+    m += p2 / sets;
+    m2 += p2 * p2 / sets;
+  }
+  const double se = std::sqrt((m2 - m * m) / sets);
+  EXPECT_NEAR(m, 1.0, 4 * se) << "se " << se;
+}
+
+TEST(Spread, BadInputsAreRefused) {
+  expect_error<std::invalid_argument>([] { csd::spread({1}, {1}); }, {"at least 2 replicas"});
+  expect_error<std::invalid_argument>([] { csd::spread({1, 2}, {1}); }, {"differ in number"});
+  expect_error<std::invalid_argument>(
+      [] {
+        csd::spread({1, 2}, {1, 0});
+      },
+      {"Replica 2", "positive and finite"});
+}
+
+// Per-run C_SD = |dF/dt| / (g Q_mass), relative errors added in quadrature.
+TEST(Replicas, RunCsdAndGrouping) {
+  auto row = [](const std::string &shape, double L, double dfdt, double tmax) {
+    csd::RunRow r;
+    r.source = shape + std::to_string(L) + "_" + std::to_string(dfdt);
+    r.meta = {shape, 6, L, 1};
+    r.Q = 10, r.Q_err = 0.3, r.dFdt = dfdt, r.dFdt_err = 0.4, r.tmin = 0, r.tmax = tmax;
+    return r;
+  };
+  const auto c = csd::run_csd(row("circle", 8, -2, 100));
+  const double q = 10 * csd::kGrainMass;
+  EXPECT_DOUBLE_EQ(c.csd, 2 / q);
+  EXPECT_DOUBLE_EQ(c.err, 2 / q * std::hypot(0.2, 0.03));
+  std::vector<csd::RunRow> runs{row("circle", 8, -2, 100),   row("circle", 8, -2.2, 100),
+                                row("circle", 8, -1.8, 100), row("circle", 8, -9, 5),
+                                row("triangle", 8, -2, 100), row("triangle", 8, -2, 100),
+                                row("none", 8, 0, 100)};
+  runs.back().has_force = false;
+  // the 5-time-unit run (50 grains) is left out as by the C_SD fit; the triangle has 2 runs
+  const auto sets = csd::replica_sets(runs);
+  ASSERT_EQ(sets.size(), 1u);
+  EXPECT_EQ(sets[0].shape, "circle");
+  EXPECT_EQ(sets[0].sources.size(), 3u);
+  EXPECT_DOUBLE_EQ(sets[0].dFdt.mean, -2);
+  EXPECT_DOUBLE_EQ(sets[0].csd.mean, (2 + 2.2 + 1.8) / 3 / q);
+  EXPECT_EQ(csd::replica_sets(runs, 1.0, {}, 2).size(), 2u);
+}
