@@ -53,23 +53,27 @@ int cmd_replicas(const ReplicaOptions &opt) {
   }
   std::ostream &os = opt.out.empty() ? std::cout : file;
   if (opt.csv) {
-    os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,q_mean,q_sd,"
-          "q_err_median,q_pull_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd\n";
+    os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
+          "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
+          "dfdt_excess_sd\n";
     for (const auto &s : sets)
       os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                        "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+                        "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
+                        "{:.10g}\n",
                         s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
-                        s.csd.pull_sd, s.csd.pull_sd_err, s.Q.mean, s.Q.sd, s.Q.err_median,
-                        s.Q.pull_sd, s.dFdt.mean, s.dFdt.sd, s.dFdt.err_median, s.dFdt.pull_sd);
+                        s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.mean, s.Q.sd,
+                        s.Q.err_median, s.Q.pull_sd, s.Q.excess_sd, s.dFdt.mean, s.dFdt.sd,
+                        s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd);
     return 0;
   }
-  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | Q pull sd | dF/dt "
-        "pull sd |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | spread beyond the "
+        "errors | Q pull sd | dF/dt pull sd |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &s : sets)
     os << fmt::format("| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
-                      "{:.2f} | {:.2f} |\n",
+                      "{:.4f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} |\n",
                       s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
-                      s.csd.pull_sd, s.csd.pull_sd_err, s.Q.pull_sd, s.dFdt.pull_sd);
+                      s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.pull_sd,
+                      s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err);
   return 0;
 }
 

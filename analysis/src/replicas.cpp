@@ -36,6 +36,7 @@ Spread spread(const std::vector<double> &values, const std::vector<double> &erro
     pp += r * r / var;
   }
   s.sd = std::sqrt(ss / (dn - 1));
+  s.excess_sd = std::sqrt(std::max(ss / (dn - 1) - sum_var / dn, 0.0));
   s.pull_sd = std::sqrt(pp / dn);
   s.pull_sd_err = s.pull_sd / std::sqrt(2 * dn);
   std::vector<double> e = errors;

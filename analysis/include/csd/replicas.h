@@ -6,6 +6,10 @@
 //   Var_i = s_i^2 (1 - 2/n) + (1/n^2) sum_j s_j^2
 // (s_i the quoted errors), not s_i^2; the pull is the residual over sqrt(Var_i), which makes
 // E[pull_i^2] = 1 exactly for Gaussian errors that are right, whatever n and the s_i.
+//
+// Scatter the errors do not hold is a spread of the replicas' true values (each packing has its
+// own), of variance tau^2: E[sd^2] = tau^2 + mean(s_i^2) for the plain mean, which gives the
+// moment estimate tau^2 = sd^2 - mean(s_i^2), 0 when negative.
 #pragma once
 
 #include "csd/csdfit.h"
@@ -23,6 +27,7 @@ struct Spread {
   double err_median = 0;  // median of the quoted errors
   double pull_sd = 0;     // sqrt(mean of pull_i^2), pulls as above: 1 when the errors are right
   double pull_sd_err = 0; // its statistical error for Gaussian pulls, pull_sd / sqrt(2 n)
+  double excess_sd = 0;   // tau above: the replicas' spread beyond their errors (unit of x)
 };
 
 // Throws std::invalid_argument for fewer than 2 values, sizes that differ, or an error that is

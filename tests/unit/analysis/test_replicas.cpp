@@ -22,6 +22,8 @@ TEST(Spread, EqualErrorsExact) {
   EXPECT_DOUBLE_EQ(s.err_median, 1);
   EXPECT_DOUBLE_EQ(s.pull_sd, 1);
   EXPECT_DOUBLE_EQ(s.pull_sd_err, 1 / std::sqrt(6.0));
+  EXPECT_DOUBLE_EQ(s.excess_sd, 0); // sd^2 = 1 = mean error^2: nothing beyond the errors
+  EXPECT_DOUBLE_EQ(csd::spread({1, 2, 3}, {0.6, 0.6, 0.6}).excess_sd, 0.8); // 1 - 0.36 = 0.64
   // errors twice too large: pulls half as wide
   EXPECT_DOUBLE_EQ(csd::spread({1, 2, 3}, {2, 2, 2}).pull_sd, 0.5);
   EXPECT_DOUBLE_EQ(csd::spread({1, 2, 3, 4}, {1, 3, 2, 5}).err_median, 2.5);
