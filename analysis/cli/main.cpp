@@ -5,6 +5,7 @@
 
 #include "csd/avetime.h"
 #include "csd/beverloo.h"
+#include "csd/budget.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
 #include "csd/dump.h"
@@ -341,15 +342,71 @@ std::string pm(double v, double e) {
   return g(v, 4) + " +- " + g(e, 2);
 }
 
+// csd fit's error-against-run-time options (csd/budget.h)
+struct BudgetArgs {
+  std::optional<double> target;       // C_SD error asked for
+  std::vector<std::string> walltimes; // tables of scene, wall_s
+  int ranks = 1;
+  std::string curve; // CSV of the measured error curve, "" = none
+};
+
+// Per shape: the budget for the target error, and the error curve's rows.
+void fit_budgets(const std::vector<csd::RunRow> &rows, const std::vector<csd::ShapeFit> &fits,
+                 double gacc, const BudgetArgs &b, json *j, std::ostream *text) {
+  std::map<std::string, double> cs;
+  for (const auto &f : b.walltimes)
+    for (const auto &[scene, s] : csd::read_core_seconds(f, b.ranks))
+      cs[scene] = s;
+  std::ofstream curve;
+  if (!b.curve.empty()) {
+    curve.open(b.curve);
+    if (!curve) throw csd::InputError("Cannot write " + b.curve + "; check the directory exists.");
+    curve << "shape,runs,core_hours,csd_err,csd_err_sd\n";
+  }
+  for (const auto &f : fits) {
+    if (f.sources.empty()) continue;
+    if (b.target) {
+      const csd::Budget bud = csd::budget(f, cs, *b.target);
+      if (j) {
+        (*j)[f.shape]["runs_needed"] = bud.runs_needed;
+        (*j)[f.shape]["core_hours_needed"] = bud.core_hours_needed;
+        (*j)[f.shape]["core_hours_per_run"] = bud.core_hours_per_run;
+      }
+      if (text)
+        *text << f.shape << ": +- " << g(bud.target, 3) << " needs " << bud.runs_needed << " runs ("
+              << g(bud.core_hours_needed, 3) << " core-hours, " << g(bud.core_hours_more, 3)
+              << " beyond the " << bud.runs << " at hand; " << g(bud.core_hours_per_run, 3)
+              << " per run from " << bud.timed << " timed runs)\n";
+    }
+    if (curve.is_open()) {
+      const std::set<std::string> used(f.sources.begin(), f.sources.end());
+      std::vector<csd::RunRow> mine;
+      for (const auto &r : rows)
+        if (r.meta.shape == f.shape && used.count(r.source)) mine.push_back(r);
+      for (const auto &p : csd::error_curve(mine, cs, gacc))
+        curve << f.shape << "," << p.runs << "," << p.core_hours << "," << p.csd_err << ","
+              << p.csd_err_sd << "\n";
+    }
+  }
+}
+
 int cmd_fit(const std::vector<std::string> &files, double gacc, const csd::FitSelection &sel,
-            bool as_json, bool as_csv, bool as_md, const std::string &out) {
+            bool as_json, bool as_csv, bool as_md, const std::string &out, const BudgetArgs &b) {
   const auto rows = read_all_runs(files);
   const auto fits = csd::fit_by_shape(rows, gacc, sel);
+  if ((b.target || !b.curve.empty()) && b.walltimes.empty())
+    throw csd::InputError("--target-error and --error-curve need --walltimes (a table of scene "
+                          "and wall_s, e.g. inputs/sweep's sweep/scenes.tsv).");
   Out o{out, {}};
   std::ostream &os = o.get();
   if (as_json) {
-    os << csd::shapes_json(fits).dump(2) << "\n";
-  } else if (as_csv) {
+    json j = csd::shapes_json(fits);
+    fit_budgets(rows, fits, gacc, b, &j, nullptr);
+    os << j.dump(2) << "\n";
+    return 0;
+  }
+  fit_budgets(rows, fits, gacc, b, nullptr, as_csv || as_md ? nullptr : &os);
+  if (as_csv) {
     csd::write_shapes_csv(os, fits);
   } else if (as_md) {
     csd::write_shapes_markdown(os, fits);
@@ -605,6 +662,21 @@ int main(int argc, char **argv) {
   fit->add_flag("--csv", fit_csv, "CSV per-shape table");
   fit->add_flag("--markdown", fit_md, "Markdown laid out like the paper's Table I");
   fit->add_option("-o,--output", fit_out, "write to this file instead of stdout");
+  BudgetArgs fit_budget;
+  fit->add_option("--target-error", fit_budget.target,
+                  "how many runs and core-hours reach this C_SD error, per shape (needs "
+                  "--walltimes; JSON keys runs_needed, core_hours_needed)")
+      ->check(kPositive);
+  fit->add_option("--walltimes", fit_budget.walltimes,
+                  "tables of scene and wall_s (inputs/sweep's sweep/scenes.tsv, "
+                  "docs/results/scenes*.tsv)")
+      ->check(CLI::ExistingFile);
+  fit->add_option("--ranks", fit_budget.ranks, "MPI ranks every scene ran on")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  fit->add_option("--error-curve", fit_budget.curve,
+                  "write the measured curve (C_SD error of k of the runs against their core "
+                  "time, k = 2..n, 200 draws) to this CSV");
 
   std::vector<std::string> table_files;
   std::string table_format = "markdown", table_out;
@@ -778,7 +850,7 @@ int main(int argc, char **argv) {
       return 0;
     }
     if (*bev) return cmd_beverloo(bev_files, bev_json, bev_plot, bev_nognu, bev_out);
-    if (*fit) return cmd_fit(fit_files, fit_g, sel, fit_json, fit_csv, fit_md, fit_out);
+    if (*fit) return cmd_fit(fit_files, fit_g, sel, fit_json, fit_csv, fit_md, fit_out, fit_budget);
     if (*table) {
       const auto rows = read_all_runs(table_files);
       Out o{table_out, {}};
