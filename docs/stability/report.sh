@@ -40,12 +40,52 @@ plot ${plots%, }
 GP
 fi
 
+# error against core time: csd fit's budget for +-0.01 and its measured curve, from the committed
+# reproduction tables (the default soft grains, and the paper's stiffness kn = 2e8)
+csd=${SILO_CSD:-$(command -v csd || echo "$here/../../build/analysis/csd")}
+res=$here/../results
+"$csd" fit "$res/runs.csv" --target-error 0.01 --walltimes "$res/scenes.tsv" --json \
+  --error-curve "$here/error_vs_core.csv" > "$here/budget.json"
+"$csd" fit "$res/runs-kn2e8.csv" --target-error 0.01 --walltimes "$res/scenes-kn2e8.tsv" --json \
+  --error-curve "$here/error_vs_core_kn2e8.csv" > "$here/budget_kn2e8.json"
+budget=$(python3 - "$here/budget.json" "$here/budget_kn2e8.json" <<'PY'
+import json, sys
+print("| shape | grains | runs | C_SD | error | core-hours per run | runs for +-0.01 | core-hours for +-0.01 |")
+print("|---|---|---|---|---|---|---|---|")
+for path, label in zip(sys.argv[1:], ("kn = 2e5", "kn = 2e8")):
+    for shape, f in json.load(open(path)).items():
+        if "csd" in f:
+            print(f"| {shape} | {label} | {f['n']} | {f['csd']:.3f} | {f['csd_err']:.3f} | "
+                  f"{f['core_hours_per_run']:.3f} | {f['runs_needed']} | {f['core_hours_needed']:.2f} |")
+PY
+)
+shapes=$(awk -F, 'FNR > 1 && !seen[$1]++ {printf "%s ", $1}' "$here/error_vs_core.csv")
+stiff=$(awk -F, 'FNR > 1 && !seen[$1]++ {printf "%s ", $1}' "$here/error_vs_core_kn2e8.csv")
+if command -v gnuplot >/dev/null; then
+  gnuplot <<GP
+set datafile separator ','
+set terminal pngcairo size 900,600 noenhanced
+set output '$here/error_vs_core.png'
+set logscale xy
+set xlabel 'core-hours spent (runs of the shape, mean wall time each)'
+set ylabel 'C_SD error of the fit'
+set grid
+set key outside right
+plot for [s in "$shapes"] '$here/error_vs_core.csv' \
+       using (strcol(1) eq s ? \$3 : NaN):4 with linespoints title s.' (kn = 2e5)', \
+     for [s in "$stiff"] '$here/error_vs_core_kn2e8.csv' \
+       using (strcol(1) eq s ? \$3 : NaN):4 with linespoints lw 2 dt 2 title s.' (kn = 2e8)', \
+     0.01 with lines lc rgb 'black' dt 3 title '+-0.01'
+GP
+fi
+
 # each placeholder stands alone on its line of the template
 while IFS= read -r line; do
   case $line in
     @COLLISION@) printf '%s\n' "$collision" ;;
     @RUNS@) printf '%s\n' "$runs" ;;
     @TOUT@) printf '%s\n' "$tout" ;;
+    @BUDGET@) printf '%s\n' "$budget" ;;
     *) printf '%s\n' "$line" ;;
   esac
 done < "$here/report.md.in" > "$here/../stability.md"
