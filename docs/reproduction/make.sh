@@ -176,6 +176,11 @@ while IFS= read -r line; do
           exit 2; }
       variant "$v" "${variants[$v]%%|*}" "${variants[$v]#*|}" ;;
     @WIDTH@) printf '%s\n' "$width" ;;
+    @REPLICAS@)
+      if [[ -s $res/runs-replicas.csv ]]; then
+        "$csd" replicas "$res/runs-replicas.csv" --csv -o "$res/replicas.csv"
+        "$csd" replicas "$res/runs-replicas.csv"
+      else echo "(no runs-replicas.csv committed yet)"; fi ;;
     @PAIR2D_IDENTITY@) awk -F, 'FNR > 1 {printf "* %s: %d of %d rows identical%s\n", $1, $3, $2,
         ($4 ? ", and the header" : "; the headers differ")}' "$res/pair2d-identity.csv" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
