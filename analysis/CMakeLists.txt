@@ -29,7 +29,8 @@ add_library(csd STATIC
   src/beverloo.cpp
   src/avalanche.cpp
   src/replicas.cpp
-  src/budget.cpp)
+  src/budget.cpp
+  src/csdmodel.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen)

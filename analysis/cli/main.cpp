@@ -8,6 +8,7 @@
 #include "csd/budget.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
+#include "csd/csdmodel.h"
 #include "csd/dump.h"
 #include "csd/errors.h"
 #include "csd/log.h"
@@ -390,8 +391,39 @@ void fit_budgets(const std::vector<csd::RunRow> &rows, const std::vector<csd::Sh
   }
 }
 
+// Per shape: C_SD as a function of L and W (csd/csdmodel.h), into the JSON or the text.
+void fit_models(const std::vector<csd::RunRow> &rows, const std::vector<csd::ShapeFit> &fits,
+                double gacc, const csd::CsdModelOptions &mo, json *j, std::ostream *text) {
+  for (const auto &f : fits) {
+    if (f.sources.size() < 2) continue;
+    const csd::CsdModel m = csd::fit_csd_model(rows, f, gacc, mo);
+    if (j) {
+      json &s = (*j)[f.shape];
+      s["chi2_ndof"] = f.origin.ndof ? f.origin.chi2 / double(f.origin.ndof) : 0.0;
+      s["model"] = m.model;
+      s["chi2_ndof_model"] = m.chi2_ndof;
+      s["csd_ref"] = m.csd_ref;
+      s["csd_ref_err"] = m.csd_ref_err;
+      s["csd_syst"] = m.csd_syst;
+      s["L_ref"] = m.L_ref;
+      s["W_ref"] = m.W_ref;
+      s["csd_slope_L"] = m.slope_L;
+      s["csd_slope_L_err"] = m.slope_L_err;
+      s["models_tried"] = m.tried;
+    }
+    if (text) {
+      *text << f.shape << ": model " << m.model << " (chi2/ndof " << g(m.chi2_ndof, 3)
+            << "): C_SD = " << pm(m.csd_ref, m.csd_ref_err) << " at L = " << m.L_ref
+            << ", W = " << m.W_ref;
+      if (m.slope_L != 0) *text << ", dC_SD/dL = " << pm(m.slope_L, m.slope_L_err) << " per d";
+      *text << "; systematic (vs through-origin) " << g(m.csd_syst, 2) << "\n";
+    }
+  }
+}
+
 int cmd_fit(const std::vector<std::string> &files, double gacc, const csd::FitSelection &sel,
-            bool as_json, bool as_csv, bool as_md, const std::string &out, const BudgetArgs &b) {
+            bool as_json, bool as_csv, bool as_md, const std::string &out, const BudgetArgs &b,
+            const csd::CsdModelOptions &mo) {
   const auto rows = read_all_runs(files);
   const auto fits = csd::fit_by_shape(rows, gacc, sel);
   if ((b.target || !b.curve.empty()) && b.walltimes.empty())
@@ -401,10 +433,12 @@ int cmd_fit(const std::vector<std::string> &files, double gacc, const csd::FitSe
   std::ostream &os = o.get();
   if (as_json) {
     json j = csd::shapes_json(fits);
+    fit_models(rows, fits, gacc, mo, &j, nullptr);
     fit_budgets(rows, fits, gacc, b, &j, nullptr);
     os << j.dump(2) << "\n";
     return 0;
   }
+  fit_models(rows, fits, gacc, mo, nullptr, as_csv || as_md ? nullptr : &os);
   fit_budgets(rows, fits, gacc, b, nullptr, as_csv || as_md ? nullptr : &os);
   if (as_csv) {
     csd::write_shapes_csv(os, fits);
@@ -662,6 +696,13 @@ int main(int argc, char **argv) {
   fit->add_flag("--csv", fit_csv, "CSV per-shape table");
   fit->add_flag("--markdown", fit_md, "Markdown laid out like the paper's Table I");
   fit->add_option("-o,--output", fit_out, "write to this file instead of stdout");
+  csd::CsdModelOptions fit_model;
+  fit->add_option("--L-ref", fit_model.L_ref, "reference L of the C_SD model (d)")
+      ->capture_default_str()
+      ->check(kNonNegative);
+  fit->add_option("--W-ref", fit_model.W_ref, "reference exit width of the C_SD model (d)")
+      ->capture_default_str()
+      ->check(kPositive);
   BudgetArgs fit_budget;
   fit->add_option("--target-error", fit_budget.target,
                   "how many runs and core-hours reach this C_SD error, per shape (needs "
@@ -850,7 +891,9 @@ int main(int argc, char **argv) {
       return 0;
     }
     if (*bev) return cmd_beverloo(bev_files, bev_json, bev_plot, bev_nognu, bev_out);
-    if (*fit) return cmd_fit(fit_files, fit_g, sel, fit_json, fit_csv, fit_md, fit_out, fit_budget);
+    if (*fit)
+      return cmd_fit(fit_files, fit_g, sel, fit_json, fit_csv, fit_md, fit_out, fit_budget,
+                     fit_model);
     if (*table) {
       const auto rows = read_all_runs(table_files);
       Out o{table_out, {}};

@@ -1,0 +1,73 @@
+// C_SD as a function of L and W: the nested models and the data's choice between them, on runs
+// with a known C_SD(L, W) and Gaussian scatter of their stated size.
+#include "csd/csdmodel.h"
+
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace {
+
+// Runs of a circle at the given (W, L), C_SD = c(W, L) + noise of sd 0.01, which is also the
+// error each run states (dF/dt carries it; Q's error is negligible).
+template <class C> std::vector<csd::RunRow> runs_of(C c, std::vector<double> widths, int per) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 0.01);
+  std::vector<csd::RunRow> rs;
+  for (double W : widths)
+    for (double L = 3.2; L < 16; L += 1.575)
+      for (int k = 0; k < per; ++k) {
+        csd::RunRow r;
+        r.source = "c_W" + std::to_string(W) + "_L" + std::to_string(L) + "_" + std::to_string(k);
+        r.meta = {"circle", W, L, k};
+        r.Q = 10, r.Q_err = 1e-6, r.tmin = 0, r.tmax = 100;
+        r.dFdt = -(c(W, L) + g(rng)) * r.Q_mass();
+        r.dFdt_err = 0.01 * r.Q_mass();
+        rs.push_back(r);
+      }
+  return rs;
+}
+
+csd::CsdModel model_of(const std::vector<csd::RunRow> &rs) {
+  return csd::fit_csd_model(rs, csd::fit_by_shape(rs).front());
+}
+
+} // namespace
+
+TEST(CsdModel, ConstantDataChooseTheConstant) {
+  const auto m = model_of(runs_of([](double, double) { return 0.35; }, {6}, 3));
+  EXPECT_EQ(m.model, "constant");
+  EXPECT_NEAR(m.csd_ref, 0.35, 3 * m.csd_ref_err);
+  EXPECT_NEAR(m.chi2_ndof, 1.0, 0.5); // 24 runs: chi2/ndof within ~2 sd of 1
+  EXPECT_EQ(m.tried.size(), 2u);      // one width: no L-and-W model
+}
+
+// C_SD = 0.30 + 0.01 (L - 7.9): the trend is found, the value at L_ref is 0.30, and the
+// through-origin fit (a mean over L weighted to large Q... here equal Q, so the plain mean over
+// the L grid, 0.30 + 0.01 (9.5 - 7.9)) differs from it by the systematic error.
+TEST(CsdModel, ATrendInLIsFound) {
+  const auto m =
+      model_of(runs_of([](double, double L) { return 0.30 + 0.01 * (L - 7.9); }, {6}, 3));
+  EXPECT_EQ(m.model, "L trend");
+  EXPECT_NEAR(m.slope_L, 0.01, 3 * m.slope_L_err);
+  EXPECT_NEAR(m.csd_ref, 0.30, 3 * m.csd_ref_err);
+  EXPECT_NEAR(m.csd_syst, 0.016, 0.006);
+}
+
+TEST(CsdModel, AnOffsetBetweenWidthsIsFound) {
+  const auto m = model_of(
+      runs_of([](double W, double L) { return 0.30 + 0.01 * (L - 7.9) + (W == 10 ? 0.05 : 0.0); },
+              {6, 10}, 2));
+  EXPECT_EQ(m.model, "L and W");
+  ASSERT_EQ(m.widths, (std::vector<double>{10}));
+  EXPECT_NEAR(m.W_offsets[0], 0.05, 0.015);
+  EXPECT_NEAR(m.csd_ref, 0.30, 3 * m.csd_ref_err);
+  csd::CsdModelOptions o;
+  o.W_ref = 4;
+  const auto rs = runs_of([](double, double) { return 0.3; }, {6, 10}, 1);
+  csdtest::expect_error<csd::AnalysisError>(
+      [&] { csd::fit_csd_model(rs, csd::fit_by_shape(rs).front(), 1.0, o); },
+      {"reference exit width W = 4", "--W-ref"});
+}
