@@ -20,6 +20,15 @@ namespace csd {
 
 namespace {
 
+// The colour of the idx-th data set: distinct for the first 14 (every shape the scene knows),
+// where gnuplot's default line types repeat their colours after 8.
+std::string distinct_colour(std::size_t idx) {
+  static const char *colour[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
+                                 "#000000", "#aec7e8", "#98df8a", "#ff9896"};
+  return std::string("lc rgb '") + colour[idx % (sizeof(colour) / sizeof(colour[0]))] + "'";
+}
+
 std::string join(const std::string &dir, const std::string &file) {
   return dir.empty() || dir == "." ? file : dir + "/" + file;
 }
@@ -176,9 +185,9 @@ std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
           o << r.Q_mass() << " " << r.Q_mass_err() << " " << std::fabs(r.dFdt) << " " << r.dFdt_err
             << "\n";
       o << "\n\n";
-      b << (idx ? ", " : "") << "'" << dat << "' index " << idx
-        << " u 1:3:2:4 w xyerrorbars pt 7 lc " << idx + 1 << " t '" << f.shape << "', "
-        << g * f.origin.slope << "*x lc " << idx + 1 << " t sprintf('C_{SD} = %.3f', "
+      b << (idx ? ", " : "") << "'" << dat << "' index " << idx << " u 1:3:2:4 w xyerrorbars "
+        << distinct_colour(idx) << " pt " << 1 + idx % 14 << " t '" << f.shape << "', "
+        << g * f.origin.slope << "*x " << distinct_colour(idx) << " t sprintf('C_{SD} = %.3f', "
         << f.origin.slope << ")";
       ++idx;
     }

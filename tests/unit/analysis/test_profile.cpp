@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -183,4 +184,34 @@ TEST(Plot, VsWidthFitsTheBarsPerExitWidth) {
   EXPECT_EQ(blocks["paper (simulation)"][0], (std::pair<double, double>{8.0, 0.324}));
   // one bar width only: no figure
   EXPECT_TRUE(csd::plot_vs_width({runs[2], runs[3]}, 1.0, "width1", opt).empty());
+}
+
+// Every shape of the |dF/dt| against Q figure has its own colour and point shape (gnuplot's
+// default line types repeat their colours after 8, so bar10 and ellipse2 used to share one).
+TEST(Plot, CsdFigureGivesEveryShapeItsOwnColour) {
+  std::vector<csd::RunRow> runs;
+  for (const char *s : {"circle", "triangle", "itriangle", "bar4", "bar6", "bar8", "bar10", "bar12",
+                        "ellipse1", "ellipse2", "square", "diamond"})
+    for (int k = 0; k < 2; ++k) {
+      csd::RunRow r;
+      r.source = std::string(s) + std::to_string(k);
+      r.meta = {s, 6, 8.0 + k, 1};
+      r.Q = 10 + k, r.Q_err = 0.1, r.dFdt = -2 - k, r.dFdt_err = 0.1, r.tmin = 0, r.tmax = 100;
+      runs.push_back(r);
+    }
+  csd::PlotOptions opt;
+  opt.outdir = ::testing::TempDir();
+  opt.run = false;
+  csd::plot_csd(runs, csd::fit_by_shape(runs), 1.0, "colours", opt);
+  std::ifstream gp(opt.outdir + "/colours.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  std::set<std::string> colours, points;
+  for (std::size_t p = script.find("xyerrorbars lc rgb '"); p != std::string::npos;
+       p = script.find("xyerrorbars lc rgb '", p + 1)) {
+    colours.insert(script.substr(p + 20, 7));
+    const std::size_t q = script.find(" t '", p); // "' pt N" between the colour and the title
+    points.insert(script.substr(p + 27, q - p - 27));
+  }
+  EXPECT_EQ(colours.size(), 12u) << script;
+  EXPECT_EQ(points.size(), 12u) << script;
 }
