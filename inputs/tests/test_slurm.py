@@ -343,11 +343,18 @@ def run_grid(c, cl, root, lmp, csd):
             if os.path.exists(os.path.join(dirs[i - 1], "scene.done")) else {}
         outs = sorted(f for f in os.listdir(os.path.join(runs, "slurm"))
                       if f.startswith("silocsd-") and f.endswith(f"_{i}.out"))
-        c.check(j.get("JobState") == "COMPLETED" and j.get("ExitCode") == "0:0" and kv
-                and len(outs) == (2 if i == CANCELLED else 1),
-                f"task {i} (job {jid}, {name}): {j.get('JobState')} exit {j.get('ExitCode')}, "
-                f"scene.done status {kv.get('status')} at t = {kv.get('time')}, "
-                f"{kv.get('counted')} counted; output {outs}")
+        ok = c.check(j.get("JobState") == "COMPLETED" and j.get("ExitCode") == "0:0" and kv
+                     and len(outs) == (2 if i == CANCELLED else 1),
+                     f"task {i} (job {jid}, {name}): {j.get('JobState')} exit "
+                     f"{j.get('ExitCode')}, scene.done status {kv.get('status')} at t = "
+                     f"{kv.get('time')}, {kv.get('counted')} counted; output {outs}")
+        if not ok:  # what the task and its scene said, for the diagnosis
+            for f in outs:
+                print(f"--- {f}:\n" + open(os.path.join(runs, "slurm", f)).read()[-1500:])
+            for f in ("scene.stderr", "scene.failed", "scene.progress.txt"):
+                p = os.path.join(dirs[i - 1], f)
+                if os.path.exists(p):
+                    print(f"--- {name}/{f}:\n" + open(p).read()[-1500:])
     continued(c, runs, names[CANCELLED - 1], f"task {CANCELLED} (cancelled, resubmitted)")
     continued(c, runs, names[REQUEUED - 1], f"task {REQUEUED} (requeued itself)")
 

@@ -75,7 +75,7 @@ def main():
         c.check(done.get("status") == "maxtime" and float(done["time"]) == 6,
                 f"{name}: status {done.get('status')} at t = {done.get('time')}")
         header, cols, rows = read_series(os.path.join(d, "scene.series.txt"))
-        c.check(f"shape={sh} W={W} L={L} seed={seed}" in header[0] and len(cols) == 8,
+        c.check(f"shape={sh} W={W} L={L} seed={seed}" in header[0] and len(cols) == 9,  # with v_hsurf
                 f"{name}: series header of this scene, {len(cols)} columns")
         c.check(rows[0][0] == 0 and abs(rows[-1][1] - 6) < 1e-9 and len(rows) == 61
                 and rows[-1][2] > 0 and int(float(done["counted"])) == int(rows[-1][2]),
