@@ -41,6 +41,7 @@ TEST(Budget, RunsAndCoreHoursForATarget) {
   EXPECT_DOUBLE_EQ(b.core_hours_needed, 3.2);
   EXPECT_DOUBLE_EQ(b.core_hours_more, 2.4);
   expect_error<csd::InputError>([&] { csd::budget(f, cs, 0); }, {"--target-error"});
+  expect_error<csd::InputError>([&] { csd::budget(f, cs, 1e-300); }, {"would need", "runs"});
   expect_error<csd::AnalysisError>([&] { csd::budget(f, {}, 0.01); }, {"none of its 4 runs"});
 }
 
