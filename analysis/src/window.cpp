@@ -262,6 +262,13 @@ Window find_window(const Series &s, const WindowOptions &opt) {
       w.diagnostic =
           "F(t) bends at t = " + num(s.t[ef]) + " (" + num(sigma) +
           " sigma, broken-line fit), before the window's end at t = " + num(s.t[w.end - 1]);
+    // the load's own start-up, which the count does not show (seen: 17 time units at W = 6 d)
+    const std::size_t fb =
+        measured && s.has_force && !opt.tmin ? force_start(s, w.begin, w.end, opt) : w.begin;
+    if (fb > w.begin)
+      w.diagnostic += std::string(w.diagnostic.empty() ? "" : "; ") +
+                      "F(t) starts to fall linearly only at t = " + num(s.t[fb]) +
+                      " (broken-line fit; --tmin " + num(s.t[fb]) + " fits from there)";
   }
   if (w.end <= w.begin + 2)
     throw AnalysisError(s.source + ": the steady window found holds fewer than 3 points; "

@@ -81,6 +81,22 @@ TEST(Window, MeasuredSurfaceEndsTheWindow) {
   EXPECT_EQ(csd::find_window(straight, {}).diagnostic, "");
 }
 
+// A load that stays level for 20 time units after the opening, then falls: the window still
+// starts where the outflow is steady (the count), and the diagnostic names the load's start.
+TEST(Window, LoadStartUpIsNamedNotCut) {
+  auto s = discharge(10, 2, 1e9, 2, 1e9, 0.5, 5);
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    s.F[i] = -2 * std::max(0.0, s.t[i] - 20) + (s.F[i] + 2 * s.t[i]); // same noise, level start
+    s.surface.push_back(60 - 0.5 * s.t[i]);
+  }
+  const auto w = csd::find_window(s, {});
+  EXPECT_LT(w.tmin, 5.0);
+  EXPECT_NE(w.diagnostic.find("starts to fall linearly only at t = "), std::string::npos)
+      << w.diagnostic;
+  const double at = std::stod(w.diagnostic.substr(w.diagnostic.find("only at t = ") + 12));
+  EXPECT_NEAR(at, 20, 2.0); // within the broken line's resolution on this noise
+}
+
 TEST(Window, StraightLoadIsNotCut) {
   const auto s = discharge(10, 2, 1e9, 2, 1e9, 0.5, 3);
   const auto w = csd::find_window(s, {});
