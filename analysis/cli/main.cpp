@@ -938,6 +938,11 @@ int main(int argc, char **argv) {
       for (auto &f :
            csd::plot_csd(rows, csd::fit_by_shape(rows, plot_g, sel), plot_g, "dfdt_vs_Q", po))
         files.push_back(f);
+      {
+        const auto fits = csd::fit_by_shape(rows, plot_g, sel);
+        for (auto &f : csd::plot_csd_vs_L(rows, fits, plot_g, "csd_vs_L", po))
+          files.push_back(f);
+      }
       for (auto &f : csd::plot_vs_width(rows, plot_g, "csd_vs_width", po, sel))
         files.push_back(f);
       for (const auto &f : files)

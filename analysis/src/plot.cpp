@@ -1,6 +1,7 @@
 #include "csd/plot.h"
 
 #include "csd/errors.h"
+#include "csd/replicas.h"
 #include "csd/table.h"
 
 #include <spawn.h>
@@ -193,6 +194,50 @@ std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
     }
   }
   return gnuplot_figure(stem, b.str(), "800,600", opt);
+}
+
+std::vector<std::string> plot_csd_vs_L(const std::vector<RunRow> &runs,
+                                       const std::vector<ShapeFit> &fits, double g,
+                                       const std::string &stem, const PlotOptions &opt,
+                                       const CsdModelOptions &mo) {
+  std::vector<std::string> files;
+  for (const auto &f : fits) {
+    if (f.sources.size() < 2) continue;
+    const CsdModel m = fit_csd_model(runs, f, g, mo);
+    const std::set<std::string> used(f.sources.begin(), f.sources.end());
+    std::map<double, std::vector<const RunRow *>> byW;
+    for (const auto &r : runs)
+      if (r.meta.shape == f.shape && used.count(r.source)) byW[r.meta.W].push_back(&r);
+    const std::string s = stem + "_" + f.shape, dat = s + ".dat";
+    std::ostringstream b;
+    b << std::setprecision(10) << "set grid\nset key outside right\nset xlabel 'L'\n"
+      << "set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'\nset title '" << f.shape << ": " << m.model
+      << " model, chi2/ndof " << std::setprecision(3) << m.chi2_ndof << std::setprecision(10)
+      << "'\nplot ";
+    auto o = open_out(join(opt.outdir, dat));
+    o << "# L csd csd_err, one block per W\n";
+    std::size_t idx = 0;
+    for (const auto &[W, rs] : byW) {
+      o << "# W = " << W << "\n";
+      for (const RunRow *r : rs) {
+        const RunCsd c = run_csd(*r, g);
+        o << r->meta.L << " " << c.csd << " " << c.err << "\n";
+      }
+      o << "\n\n";
+      double offset = 0;
+      for (std::size_t j = 0; j < m.widths.size(); ++j)
+        if (m.widths[j] == W) offset = m.W_offsets[j];
+      b << (idx ? ", " : "") << "'" << dat << "' index " << idx << " u 1:2:3 w yerrorbars "
+        << distinct_colour(idx) << " pt 7 t 'W = " << W << "', " << m.csd_ref + offset << "+("
+        << m.slope_L << ")*(x-" << m.L_ref << ") " << distinct_colour(idx) << " t 'model, W = " << W
+        << "'";
+      ++idx;
+    }
+    o.close();
+    for (auto &file : gnuplot_figure(s, b.str(), "800,600", opt))
+      files.push_back(file);
+  }
+  return files;
 }
 
 std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,

@@ -158,6 +158,13 @@ for f in "$figs"/q_dfdt_vs_L_*.png; do
   figlist+="![$s](reproduction/figs/$(basename "$f"))"$'\n'
 done
 
+csdlist=""
+for f in "$figs"/csd_vs_L_*.png; do
+  [[ -e $f ]] || continue
+  s=$(basename "$f" .png); s=${s#csd_vs_L_}
+  csdlist+="![$s](reproduction/figs/$(basename "$f"))"$'\n'
+done
+
 excluded=$(grep "left out" "$tmp/fit.txt" | sed 's|^|    |' || true)
 [[ -n $excluded ]] || excluded="    (none)"
 
@@ -185,6 +192,7 @@ while IFS= read -r line; do
         ($4 ? ", and the header" : "; the headers differ")}' "$res/pair2d-identity.csv" ;;
     @SNAPSHOTS@) printf '%s\n' "$shots" ;;
     @FIGS_VS_L@) printf '%s' "$figlist" ;;
+    @FIGS_CSD_VS_L@) printf '%s' "$csdlist" ;;
     @EXCLUDED@) printf '%s\n' "$excluded" ;;
     @NRUNS@) echo "$(($(wc -l < "$runs") - 1)) runs in docs/results/runs.csv." ;;
     *) printf '%s\n' "$line" ;;

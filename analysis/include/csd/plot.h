@@ -7,6 +7,7 @@
 #include "csd/beverloo.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
+#include "csd/csdmodel.h"
 #include "csd/run.h"
 
 #include <string>
@@ -39,6 +40,13 @@ std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
 // C_SD of the bars (shapes bar<N>) against their width N d: one series per exit width W and one
 // over all runs together (each a `fit_by_shape` of those runs), beside the paper's simulation
 // values. Returns no files when fewer than two bar widths have a fit.
+// Per-run C_SD = |dF/dt| / (g Q_mass) against L, one point set per exit width, with the C_SD
+// model the data chose (csd/csdmodel.h) drawn for each width; one figure per shape with 2 or more
+// runs in its fit.
+std::vector<std::string> plot_csd_vs_L(const std::vector<RunRow> &runs,
+                                       const std::vector<ShapeFit> &fits, double g,
+                                       const std::string &stem, const PlotOptions &opt,
+                                       const CsdModelOptions &mo = {});
 std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const FitSelection &sel = {});

@@ -215,3 +215,37 @@ TEST(Plot, CsdFigureGivesEveryShapeItsOwnColour) {
   EXPECT_EQ(colours.size(), 12u) << script;
   EXPECT_EQ(points.size(), 12u) << script;
 }
+
+// Per-run C_SD against L: one data block per exit width holding each run's |dF/dt| / (g Q_mass),
+// and the chosen model's line for each width (here 0.3 + 0.01 (L - 7.9), found exactly).
+TEST(Plot, CsdAgainstLDrawsTheRunsAndTheModel) {
+  std::vector<csd::RunRow> runs;
+  for (double L = 2; L <= 14; L += 2) {
+    csd::RunRow r;
+    r.source = "c" + std::to_string(L);
+    r.meta = {"circle", 6, L, 1};
+    r.Q = 10, r.Q_err = 1e-3, r.tmin = 0, r.tmax = 100;
+    r.dFdt = -(0.3 + 0.01 * (L - 7.9)) * r.Q_mass(), r.dFdt_err = 0.01 * r.Q_mass();
+    runs.push_back(r);
+  }
+  csd::PlotOptions opt;
+  opt.outdir = ::testing::TempDir();
+  opt.run = false;
+  csd::plot_csd_vs_L(runs, csd::fit_by_shape(runs), 1.0, "cl", opt);
+  std::ifstream dat(opt.outdir + "/cl_circle.dat");
+  std::vector<double> c;
+  for (std::string line; std::getline(dat, line);)
+    if (!line.empty() && line[0] != '#') {
+      std::istringstream in(line);
+      double L, v, e;
+      in >> L >> v >> e;
+      c.push_back(v - (0.3 + 0.01 * (L - 7.9)));
+    }
+  ASSERT_EQ(c.size(), 7u);
+  for (double d : c)
+    EXPECT_NEAR(d, 0, 1e-12);
+  std::ifstream gp(opt.outdir + "/cl_circle.gp");
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("L trend model"), std::string::npos) << script;
+  EXPECT_NE(script.find("0.3+(0.01"), std::string::npos) << script;
+}

@@ -1,0 +1,17 @@
+# Written by csd; rerun with: gnuplot csd_vs_L_square.gp (in /work/main/docs/reproduction/figs)
+set terminal pngcairo size 800,600 enhanced font ',10'
+set output 'csd_vs_L_square.png'
+set grid
+set key outside right
+set xlabel 'L'
+set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
+set title 'square: L trend model, chi2/ndof 1'
+plot 'csd_vs_L_square.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 6', 0.4031557583+(0.01073479299)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 6'
+set terminal svg size 800,600 enhanced
+set output 'csd_vs_L_square.svg'
+set grid
+set key outside right
+set xlabel 'L'
+set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
+set title 'square: L trend model, chi2/ndof 1'
+plot 'csd_vs_L_square.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 6', 0.4031557583+(0.01073479299)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 6'
