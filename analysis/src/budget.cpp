@@ -109,10 +109,12 @@ Budget budget(const ShapeFit &fit, const std::map<std::string, double> &core_sec
                         " runs has a wall time in the table (matched by scene name).");
   const double ratio = fit.origin.slope_err / target;
   const double needed = std::ceil(static_cast<double>(b.runs) * ratio * ratio - 1e-9);
-  if (!(needed < 1e12)) // also NaN: no count of runs to cast
-    throw InputError(fit.shape + ": +- " + std::to_string(target) + " would need " +
-                     std::to_string(needed) +
-                     " runs at the present scatter; ask for an error a run can reach.");
+  if (!(needed < 1e12)) { // also NaN: no count of runs to cast
+    std::ostringstream m;
+    m << fit.shape << ": +- " << target << " would need " << needed
+      << " runs at the present scatter; ask for an error a run can reach.";
+    throw InputError(m.str());
+  }
   b.runs_needed = static_cast<std::size_t>(needed);
   b.runs_needed = std::max<std::size_t>(b.runs_needed, 2);
   b.core_hours_needed = static_cast<double>(b.runs_needed) * b.core_hours_per_run;
