@@ -151,19 +151,18 @@ for s in ${shapes/ellipse2 /ellipse2 none }; do # no-obstacle scene after the pa
   if [[ -e $res/snapshots/$s.png ]]; then shots+="![$s](results/snapshots/$s.png) "; fi
 done
 
-figlist=""
-for f in "$figs"/q_dfdt_vs_L_*.png; do
-  [[ -e $f ]] || continue
-  s=$(basename "$f" .png); s=${s#q_dfdt_vs_L_}
-  figlist+="![$s](reproduction/figs/$(basename "$f"))"$'\n'
-done
-
-csdlist=""
-for f in "$figs"/csd_vs_L_*.png; do
-  [[ -e $f ]] || continue
-  s=$(basename "$f" .png); s=${s#csd_vs_L_}
-  csdlist+="![$s](reproduction/figs/$(basename "$f"))"$'\n'
-done
+# the figures of one csd plot stem, one image link per shape
+figures() { # stem
+  local f s out=""
+  for f in "$figs"/"$1"_*.png; do
+    [[ -e $f ]] || continue
+    s=$(basename "$f" .png); s=${s#"$1"_}
+    out+="![$s](reproduction/figs/$(basename "$f"))"$'\n'
+  done
+  printf '%s' "$out"
+}
+figlist=$(figures q_dfdt_vs_L)$'\n'
+csdlist=$(figures csd_vs_L)$'\n'
 
 excluded=$(grep "left out" "$tmp/fit.txt" | sed 's|^|    |' || true)
 [[ -n $excluded ]] || excluded="    (none)"
