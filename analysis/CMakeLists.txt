@@ -28,12 +28,13 @@ add_library(csd STATIC
   src/profile.cpp
   src/beverloo.cpp
   src/avalanche.cpp
+  src/avalanche_table.cpp
   src/replicas.cpp
   src/budget.cpp
   src/csdmodel.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
-                          PRIVATE Eigen3::Eigen)
+                          PRIVATE Eigen3::Eigen fmt::fmt)
 silo_warnings(csd)
 
 add_executable(csd_cli cli/main.cpp cli/avalanches.cpp cli/replicas.cpp)

@@ -2,11 +2,15 @@
 #include "avalanches.h"
 
 #include "csd/avalanche.h"
+#include "csd/avalanche_table.h"
+#include "csd/errors.h"
 #include "csd/plot.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <fstream>
 #include <iostream>
 
 namespace csdcli {
@@ -40,7 +44,12 @@ CLI::App *add_avalanches(CLI::App &app, AvalancheOptions &opt) {
               "also use avalanche 0 (it starts from the filled silo, not from an unclog)");
   c->add_option("--smin", opt.smin, "first size of the tail fit, grains (default: the median)")
       ->check(CLI::Range(0L, 1000000000L));
-  c->add_flag("--json", opt.json, "JSON output");
+  auto *json = c->add_flag("--json", opt.json, "JSON output");
+  c->add_flag("--csv", opt.csv,
+              "the scene table as CSV (docs/results/avalanches.csv: shape,W,L,files,n,mean,...,"
+              "gain,gain_err)")
+      ->excludes(json);
+  c->add_option("-o,--output", opt.output, "write the output to this file");
   c->add_option("--plot", opt.plot, "write the figures into this directory");
   c->add_flag("--no-gnuplot", opt.no_gnuplot, "write data and scripts only");
   return c;
@@ -51,7 +60,15 @@ int cmd_avalanches(const AvalancheOptions &opt) {
   for (const auto &f : opt.files)
     files.push_back(csd::read_avalanches(f));
   const auto scenes = csd::avalanche_scenes(files, opt.keep_first, opt.smin);
-  if (opt.json) {
+  std::ofstream file;
+  if (!opt.output.empty()) {
+    file.open(opt.output);
+    if (!file) throw csd::ToolError("Cannot write " + opt.output + "; check the directory.");
+  }
+  std::ostream &out = opt.output.empty() ? std::cout : file;
+  if (opt.csv) {
+    csd::write_avalanches_csv(out, scenes);
+  } else if (opt.json) {
     nlohmann::json j{{"files", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
     for (const auto &f : files) {
       auto row =
@@ -59,29 +76,28 @@ int cmd_avalanches(const AvalancheOptions &opt) {
       row.update({{"file", f.path}, {"shape", f.shape}, {"W", f.W}, {"L", f.L}, {"seed", f.seed}});
       j["files"].push_back(row);
     }
+    const auto gains = csd::avalanche_gains(scenes);
+    std::size_t k = 0;
     for (const auto &s : scenes) {
       auto row = stats_json(s.stats);
       row.update({{"shape", s.shape}, {"W", s.W}, {"L", s.L}, {"files", s.files}});
+      const auto &g = gains[k++];
+      if (!std::isnan(g.gain)) row.update({{"gain", g.gain}, {"gain_err", g.gain_err}});
       j["scenes"].push_back(row);
     }
-    std::cout << j.dump(2) << "\n";
+    out << j.dump(2) << "\n";
   } else {
     const std::string head = "| n | <s> | rho1 | J | smin | n_tail | J_tail | KS |";
-    auto rule = [](int columns) {
-      std::string r = "|";
-      for (int k = 0; k < columns; k++)
-        r += "---|";
-      return r + "\n";
-    };
-    std::cout << "| file | shape | W | L | seed " << head << "\n" << rule(13);
+    std::string rule = "|";
+    for (int column = 0; column < 13; column++)
+      rule += "---|";
+    out << "| file | shape | W | L | seed " << head << "\n" << rule << "\n";
     for (const auto &f : files)
-      std::cout << fmt::format(
+      out << fmt::format(
           "| {} | {} | {:g} | {:g} | {} | {} |\n", f.path, f.shape, f.W, f.L, f.seed,
           stats_row(csd::avalanche_stats(csd::avalanche_sizes(f, opt.keep_first), opt.smin)));
-    std::cout << "\n| shape | W | L | files " << head << "\n" << rule(12);
-    for (const auto &s : scenes)
-      std::cout << fmt::format("| {} | {:g} | {:g} | {} | {} |\n", s.shape, s.W, s.L, s.files,
-                               stats_row(s.stats));
+    out << "\n";
+    csd::write_avalanches_markdown(out, scenes);
   }
   if (!opt.plot.empty()) {
     csd::PlotOptions po;

@@ -13,7 +13,9 @@ struct AvalancheOptions {
   bool keep_first = false; // avalanche 0 starts from the filled silo, not from an unclog
   long smin = -1;          // tail start, grains (-1: the median)
   bool json = false;
-  std::string plot; // directory for the figures ("" = none)
+  bool csv = false;   // the scene table as CSV
+  std::string output; // file for the output ("" = standard output)
+  std::string plot;   // directory for the figures ("" = none)
   bool no_gnuplot = false;
 };
 

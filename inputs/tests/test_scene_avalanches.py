@@ -7,6 +7,8 @@
      interruption, and again stopped at t = 20 (tstop) and resumed: the avalanches file is
      byte-identical (numbering and sizes continue exactly), the sizes add up to the grains
      counted, every avalanche after the first starts at a kick, and `csd avalanches` reads it.
+  3. A silo that does not clog (no obstacle, W = 8, 300 grains, topup 0.8): the grains that
+     left are put back during the avalanche, so it passes more grains than the silo holds.
 Runtime: about 2 min on one core.
 """
 
@@ -71,6 +73,18 @@ def main():
     starts = [float(x[1]) for x in av]
     c.check(all(s >= e for s, e in zip(starts[1:], ends[:-1])),
             f"each avalanche starts after the previous one ended: {list(zip(starts, ends))}")
+
+    wide = workdir("aval-wide-")
+    c.cleanup.append(wide)
+    r = lmp(exe, wide, "-var", "shape", "none", "-var", "W", "8", "-var", "ngrains", "300",
+            "-var", "hpour", "20", "-var", "tchunk", "1", "-var", "tmax", "60", "-var",
+            "protocol", "avalanche", "-var", "topup", "0.8")
+    done = read_kv(os.path.join(wide, "scene.done"))
+    wav = rows(os.path.join(wide, "scene.avalanches.txt"))
+    first = int(wav[0][3]) if wav else int(done.get("counted", -1))
+    c.check(r.returncode == 0 and first > 300,
+            f"no clog, topup 0.8: the first avalanche (or the run) passed {first} grains out of a "
+            f"silo of 300 (status {done.get('status')})")
 
     csd = os.environ.get("SILO_CSD")
     if csd:

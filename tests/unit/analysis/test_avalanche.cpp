@@ -1,6 +1,7 @@
 // Avalanche statistics against exact values and against geometric sizes of a known clogging
 // probability, and the avalanches file reader's refusals.
 #include "csd/avalanche.h"
+#include "csd/avalanche_table.h"
 #include "csd/errors.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 namespace {
 
@@ -100,4 +102,55 @@ TEST(Avalanche, ReaderRefusesBadFilesWithTheLine) {
     }
   }
   EXPECT_THROW(csd::avalanche_stats({5}), csd::AnalysisError);
+}
+
+namespace {
+
+// The cells of one CSV line.
+std::vector<std::string> cells(const std::string &line) {
+  std::vector<std::string> c;
+  std::istringstream in(line);
+  for (std::string x; std::getline(in, x, ',');)
+    c.push_back(x);
+  if (!line.empty() && line.back() == ',') c.emplace_back();
+  return c;
+}
+
+} // namespace
+
+TEST(Avalanche, GainIsTheRatioToTheNoObstacleSceneOfTheSameWidth) {
+  auto scene = [](const char *shape, double W, double L, std::vector<long> sizes) {
+    return csd::AvalancheScene{shape, W, L, 1, csd::avalanche_stats(sizes)};
+  };
+  // <s> = 300 with the obstacle, 100 without at the same W: gain 3
+  const std::vector<csd::AvalancheScene> scenes = {scene("circle", 4, 4.7, {180, 300, 420, 300}),
+                                                   scene("none", 4, 0, {80, 100, 120, 100}),
+                                                   scene("circle", 5, 4.7, {10, 30})};
+  const double ea = scenes[0].stats.mean_err, eb = scenes[1].stats.mean_err;
+  ASSERT_GT(ea, 0.0);
+  ASSERT_GT(eb, 0.0);
+  const auto g = csd::avalanche_gains(scenes);
+  EXPECT_DOUBLE_EQ(g[0].gain, 3.0);
+  EXPECT_DOUBLE_EQ(g[0].gain_err, 3.0 * std::hypot(ea / 300.0, eb / 100.0));
+  EXPECT_TRUE(std::isnan(g[1].gain)); // the reference itself
+  EXPECT_TRUE(std::isnan(g[2].gain)); // no no-obstacle scene at W = 5
+
+  std::ostringstream csv;
+  csd::write_avalanches_csv(csv, scenes);
+  std::istringstream lines(csv.str());
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(lines, line);)
+    rows.push_back(cells(line));
+  ASSERT_EQ(rows.size(), 4u);
+  ASSERT_EQ(rows[0].size(), 18u);
+  EXPECT_EQ(rows[0][5], "mean");
+  EXPECT_EQ(rows[0][16], "gain");
+  for (const auto &r : rows)
+    EXPECT_EQ(r.size(), rows[0].size());
+  EXPECT_EQ(rows[1][0], "circle");
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][5]), 300.0);
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][16]), 3.0);
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][17]), g[0].gain_err);
+  EXPECT_EQ(rows[2][16], ""); // the reference: no gain
+  EXPECT_EQ(rows[3][17], ""); // no reference at W = 5
 }

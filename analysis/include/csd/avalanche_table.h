@@ -1,0 +1,27 @@
+// Tables of avalanche statistics, one row per scene: CSV (docs/results/avalanches.csv) and
+// Markdown (the report). Sizes in grains, W and L in d.
+#pragma once
+
+#include "csd/avalanche.h"
+
+#include <ostream>
+#include <vector>
+
+namespace csd {
+
+// The gain of an obstacle: <s> of a scene over <s> of the no-obstacle scene at the same W
+// (dimensionless), with its error from both means' errors (independent runs, delta method).
+// NaN for the no-obstacle scenes themselves and where no such scene is among `scenes`.
+struct AvalancheGain {
+  double gain, gain_err;
+};
+std::vector<AvalancheGain> avalanche_gains(const std::vector<AvalancheScene> &scenes);
+
+// One row per scene: shape,W,L,files,n,mean,mean_err,sd,rho1,J,J_err,smin,n_tail,J_tail,
+// J_tail_err,ks,gain,gain_err (gain cells empty where NaN), full precision.
+void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &scenes);
+
+// The same as a Markdown table, rounded to the errors' precision.
+void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes);
+
+} // namespace csd
