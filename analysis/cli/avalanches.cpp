@@ -49,6 +49,10 @@ CLI::App *add_avalanches(CLI::App &app, AvalancheOptions &opt) {
               "the scene table as CSV (docs/results/avalanches.csv: shape,W,L,files,n,mean,...,"
               "gain,gain_err)")
       ->excludes(json);
+  c->add_flag("--markdown", opt.markdown,
+              "the scene table and the findings in sentences (a report's section)")
+      ->excludes(json)
+      ->excludes("--csv");
   c->add_option("-o,--output", opt.output, "write the output to this file");
   c->add_option("--plot", opt.plot, "write the figures into this directory");
   c->add_flag("--no-gnuplot", opt.no_gnuplot, "write data and scripts only");
@@ -68,6 +72,10 @@ int cmd_avalanches(const AvalancheOptions &opt) {
   std::ostream &out = opt.output.empty() ? std::cout : file;
   if (opt.csv) {
     csd::write_avalanches_csv(out, scenes);
+  } else if (opt.markdown) {
+    csd::write_avalanches_markdown(out, scenes);
+    out << "\n";
+    csd::write_avalanches_summary(out, scenes);
   } else if (opt.json) {
     nlohmann::json j{{"files", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
     for (const auto &f : files) {

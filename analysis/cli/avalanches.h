@@ -13,9 +13,10 @@ struct AvalancheOptions {
   bool keep_first = false; // avalanche 0 starts from the filled silo, not from an unclog
   long smin = -1;          // tail start, grains (-1: the median)
   bool json = false;
-  bool csv = false;   // the scene table as CSV
-  std::string output; // file for the output ("" = standard output)
-  std::string plot;   // directory for the figures ("" = none)
+  bool csv = false;      // the scene table as CSV
+  bool markdown = false; // the scene table and the findings, for a report
+  std::string output;    // file for the output ("" = standard output)
+  std::string plot;      // directory for the figures ("" = none)
   bool no_gnuplot = false;
 };
 

@@ -3,12 +3,26 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 
 namespace csd {
 
 namespace {
+
+// "g ± e" of a gain, or "no reference" without a no-obstacle scene.
+std::string gain_text(const AvalancheGain &g) {
+  return std::isnan(g.gain) ? "no no-obstacle reference"
+                            : fmt::format("gain {:.2g} ± {:.1g}", g.gain, g.gain_err);
+}
+
+// Distance of two means in standard errors of their difference.
+double sigmas(const AvalancheStats &a, const AvalancheStats &b) {
+  return std::abs(a.mean - b.mean) / std::hypot(a.mean_err, b.mean_err);
+}
 
 // A CSV cell: empty for NaN (no reference scene), else the shortest exact representation.
 std::string cell(double v) {
@@ -61,12 +75,66 @@ void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScen
     const auto &s = sc.stats;
     const std::string gain = std::isnan(gains[k].gain)
                                  ? (sc.shape == "none" ? "1 (reference)" : "-")
-                                 : fmt::format("{:.2f} ± {:.2f}", gains[k].gain, gains[k].gain_err);
+                                 : fmt::format("{:.2g} ± {:.1g}", gains[k].gain, gains[k].gain_err);
     os << fmt::format("| {} | {:g} | {} | {} | {} | {:.0f} ± {:.0f} | {:.2g} ± {:.1g} | {} | "
                       "{:.2g} ± {:.1g} ({:.2f}) | {:.2f} |\n",
                       sc.shape, sc.W, sc.shape == "none" ? "-" : fmt::format("{:g}", sc.L),
                       sc.files, s.n, s.mean, s.mean_err, s.J, s.J_err, gain, s.J_tail, s.J_tail_err,
                       s.ks, s.rho1);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
+  const auto gains = avalanche_gains(scenes);
+  std::set<double> widths;
+  for (const auto &sc : scenes)
+    widths.insert(sc.W);
+  for (double W : widths) {
+    os << fmt::format("At W = {:g} d:\n\n", W);
+    std::vector<std::string> shapes; // in the order of first appearance
+    for (const auto &sc : scenes) {
+      if (sc.W != W) continue;
+      if (sc.shape == "none")
+        os << fmt::format("* no obstacle: <s> = {:.0f} ± {:.0f} grains ({} avalanches, {} "
+                          "run{})\n",
+                          sc.stats.mean, sc.stats.mean_err, sc.stats.n, sc.files,
+                          sc.files == 1 ? "" : "s");
+      else if (std::find(shapes.begin(), shapes.end(), sc.shape) == shapes.end())
+        shapes.push_back(sc.shape);
+    }
+    for (const auto &shape : shapes) {
+      std::map<double, std::size_t> byL; // L (d) -> scene
+      for (std::size_t k = 0; k < scenes.size(); k++)
+        if (scenes[k].W == W && scenes[k].shape == shape) byL[scenes[k].L] = k;
+      auto larger = [&](const auto &a, const auto &b) {
+        return scenes[a.second].stats.mean < scenes[b.second].stats.mean;
+      };
+      const auto hi = *std::max_element(byL.begin(), byL.end(), larger);
+      const auto lo = *std::min_element(byL.begin(), byL.end(), larger);
+      const auto &first = scenes[byL.begin()->second], &last = scenes[byL.rbegin()->second];
+      std::string line = fmt::format(
+          "* {} ({} height{}, L = {:g}-{:g} d): <s> largest at L = {:g} d ({:.0f} ± {:.0f}, {})",
+          shape, byL.size(), byL.size() == 1 ? "" : "s", byL.begin()->first, byL.rbegin()->first,
+          hi.first, scenes[hi.second].stats.mean, scenes[hi.second].stats.mean_err,
+          gain_text(gains[hi.second]));
+      if (byL.size() > 1)
+        line += fmt::format(", smallest at L = {:g} d ({:.0f} ± {:.0f}, {})", lo.first,
+                            scenes[lo.second].stats.mean, scenes[lo.second].stats.mean_err,
+                            gain_text(gains[lo.second]));
+      if (byL.size() > 2) {
+        const auto &top = scenes[hi.second].stats;
+        line += hi.first != byL.begin()->first && hi.first != byL.rbegin()->first
+                    ? fmt::format("; the largest is at an intermediate height, {:.1f} and {:.1f} "
+                                  "standard errors above the lowest and the highest L",
+                                  sigmas(top, first.stats), sigmas(top, last.stats))
+                    : "; the largest is at an end of the range: no maximum at an intermediate "
+                      "height";
+      }
+      os << line << ".\n";
+    }
+    os << "\n";
   }
 }
 

@@ -24,4 +24,10 @@ void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &s
 // The same as a Markdown table, rounded to the errors' precision.
 void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes);
 
+// The findings in sentences, a Markdown list per W: the no-obstacle <s>, and per shape over its
+// heights the L of the largest and of the smallest <s> with their gains, and whether the largest
+// lies at an intermediate height (the shape of the curve the literature reports) with its
+// distance in standard errors from the <s> at the lowest and the highest L.
+void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene> &scenes);
+
 } // namespace csd

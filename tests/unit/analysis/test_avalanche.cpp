@@ -154,3 +154,31 @@ TEST(Avalanche, GainIsTheRatioToTheNoObstacleSceneOfTheSameWidth) {
   EXPECT_EQ(rows[2][16], ""); // the reference: no gain
   EXPECT_EQ(rows[3][17], ""); // no reference at W = 5
 }
+
+TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate) {
+  auto scene = [](const char *shape, double L, std::vector<long> sizes) {
+    return csd::AvalancheScene{shape, 4, L, 1, csd::avalanche_stats(sizes)};
+  };
+  const std::vector<csd::AvalancheScene> peaked = {
+      scene("none", 0, {90, 110}), scene("circle", 1.6, {1, 3}), scene("circle", 4.7, {380, 420}),
+      scene("circle", 9.5, {90, 110}), scene("bar10", 1.6, {1, 3}), scene("bar10", 4.7, {9, 11}),
+      scene("bar10", 9.5, {180, 220})};
+  std::ostringstream os;
+  csd::write_avalanches_summary(os, peaked);
+  const std::string text = os.str();
+  EXPECT_NE(text.find("At W = 4 d:"), std::string::npos) << text;
+  EXPECT_NE(text.find("* no obstacle: <s> = 100 ± 10 grains (2 avalanches, 1 run)"),
+            std::string::npos)
+      << text;
+  // circle: 400 +- 20 at 4.7 d against 2 +- 1 and 100 +- 10: (400-2)/hypot(20,1) = 19.9,
+  // (400-100)/hypot(20,10) = 13.4
+  EXPECT_NE(text.find("* circle (3 heights, L = 1.6-9.5 d): <s> largest at L = 4.7 d (400 ± 20, "
+                      "gain 4 ± 0.4), smallest at L = 1.6 d (2 ± 1, gain 0.02 ± 0.01); the "
+                      "largest is at an intermediate height, 19.9 and 13.4 standard errors"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("* bar10 (3 heights, L = 1.6-9.5 d): <s> largest at L = 9.5 d"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("no maximum at an intermediate height"), std::string::npos) << text;
+}
