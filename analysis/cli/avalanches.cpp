@@ -19,9 +19,10 @@ namespace {
 
 nlohmann::json stats_json(const csd::AvalancheStats &s) {
   return {
-      {"n", s.n},           {"mean", s.mean},     {"mean_err", s.mean_err},     {"sd", s.sd},
-      {"rho1", s.rho1},     {"J", s.J},           {"J_err", s.J_err},           {"smin", s.smin},
-      {"n_tail", s.n_tail}, {"J_tail", s.J_tail}, {"J_tail_err", s.J_tail_err}, {"ks", s.ks}};
+      {"n", s.n},       {"n_zero", s.n_zero}, {"mean", s.mean},     {"mean_err", s.mean_err},
+      {"sd", s.sd},     {"rho1", s.rho1},     {"J", s.J},           {"J_err", s.J_err},
+      {"smin", s.smin}, {"n_tail", s.n_tail}, {"J_tail", s.J_tail}, {"J_tail_err", s.J_tail_err},
+      {"ks", s.ks}};
 }
 
 std::string stats_row(const csd::AvalancheStats &s) {

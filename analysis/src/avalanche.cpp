@@ -115,8 +115,10 @@ AvalancheStats avalanche_stats(const std::vector<long> &sizes, long smin) {
   const double n = static_cast<double>(sizes.size());
   st.n = sizes.size();
   double sum = 0;
-  for (long s : sizes)
+  for (long s : sizes) {
     sum += static_cast<double>(s);
+    st.n_zero += s == 0;
+  }
   st.mean = sum / n;
   double ss = 0, lag = 0;
   for (std::size_t i = 0; i < sizes.size(); i++) {

@@ -51,15 +51,16 @@ std::vector<AvalancheGain> avalanche_gains(const std::vector<AvalancheScene> &sc
 /* ---------------------------------------------------------------------- */
 
 void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
-  os << "shape,W,L,files,n,mean,mean_err,sd,rho1,J,J_err,smin,n_tail,J_tail,J_tail_err,ks,gain,"
+  os << "shape,W,L,files,n,n_zero,mean,mean_err,sd,rho1,J,J_err,smin,n_tail,J_tail,J_tail_err,ks,"
+        "gain,"
         "gain_err\n";
   const auto gains = avalanche_gains(scenes);
   for (std::size_t k = 0; k < scenes.size(); k++) {
     const auto &sc = scenes[k];
     const auto &s = sc.stats;
-    os << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sc.shape, sc.W,
-                      sc.L, sc.files, s.n, s.mean, s.mean_err, s.sd, s.rho1, s.J, s.J_err, s.smin,
-                      s.n_tail, s.J_tail, s.J_tail_err, s.ks, cell(gains[k].gain),
+    os << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sc.shape, sc.W,
+                      sc.L, sc.files, s.n, s.n_zero, s.mean, s.mean_err, s.sd, s.rho1, s.J, s.J_err,
+                      s.smin, s.n_tail, s.J_tail, s.J_tail_err, s.ks, cell(gains[k].gain),
                       cell(gains[k].gain_err));
   }
 }
@@ -67,7 +68,8 @@ void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &s
 /* ---------------------------------------------------------------------- */
 
 void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
-  os << "| shape | W (d) | L (d) | runs | avalanches | <s> (grains) | J | gain over no obstacle "
+  os << "| shape | W (d) | L (d) | runs | avalanches (size 0) | <s> (grains) | J | gain over no "
+        "obstacle "
         "| tail fit J_tail (KS) | lag-1 correlation |\n|---|---|---|---|---|---|---|---|---|---|\n";
   const auto gains = avalanche_gains(scenes);
   for (std::size_t k = 0; k < scenes.size(); k++) {
@@ -76,11 +78,11 @@ void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScen
     const std::string gain = std::isnan(gains[k].gain)
                                  ? (sc.shape == "none" ? "1 (reference)" : "-")
                                  : fmt::format("{:.2g} ± {:.1g}", gains[k].gain, gains[k].gain_err);
-    os << fmt::format("| {} | {:g} | {} | {} | {} | {:.0f} ± {:.0f} | {:.2g} ± {:.1g} | {} | "
+    os << fmt::format("| {} | {:g} | {} | {} | {} ({}) | {:.0f} ± {:.0f} | {:.2g} ± {:.1g} | {} | "
                       "{:.2g} ± {:.1g} ({:.2f}) | {:.2f} |\n",
                       sc.shape, sc.W, sc.shape == "none" ? "-" : fmt::format("{:g}", sc.L),
-                      sc.files, s.n, s.mean, s.mean_err, s.J, s.J_err, gain, s.J_tail, s.J_tail_err,
-                      s.ks, s.rho1);
+                      sc.files, s.n, s.n_zero, s.mean, s.mean_err, s.J, s.J_err, gain, s.J_tail,
+                      s.J_tail_err, s.ks, s.rho1);
   }
 }
 
@@ -114,11 +116,13 @@ void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene
       const auto hi = *std::max_element(byL.begin(), byL.end(), larger);
       const auto lo = *std::min_element(byL.begin(), byL.end(), larger);
       const auto &first = scenes[byL.begin()->second], &last = scenes[byL.rbegin()->second];
-      std::string line = fmt::format(
-          "* {} ({} height{}, L = {:g}-{:g} d): <s> largest at L = {:g} d ({:.0f} ± {:.0f}, {})",
-          shape, byL.size(), byL.size() == 1 ? "" : "s", byL.begin()->first, byL.rbegin()->first,
-          hi.first, scenes[hi.second].stats.mean, scenes[hi.second].stats.mean_err,
-          gain_text(gains[hi.second]));
+      const std::string range = byL.size() == 1
+                                    ? fmt::format("1 height, L = {:g} d", hi.first)
+                                    : fmt::format("{} heights, L = {:g}-{:g} d", byL.size(),
+                                                  byL.begin()->first, byL.rbegin()->first);
+      std::string line = fmt::format("* {} ({}): <s> largest at L = {:g} d ({:.0f} ± {:.0f}, {})",
+                                     shape, range, hi.first, scenes[hi.second].stats.mean,
+                                     scenes[hi.second].stats.mean_err, gain_text(gains[hi.second]));
       if (byL.size() > 1)
         line += fmt::format(", smallest at L = {:g} d ({:.0f} ± {:.0f}, {})", lo.first,
                             scenes[lo.second].stats.mean, scenes[lo.second].stats.mean_err,

@@ -36,6 +36,7 @@ AvalancheFile read_avalanches(const std::string &path);
 // maximum-likelihood estimate.
 struct AvalancheStats {
   std::size_t n = 0;                 // avalanches used
+  std::size_t n_zero = 0;            // of them of size 0: no grain left after the unclog
   double mean = 0, mean_err = 0;     // <s> and its error sd/sqrt(n), grains
   double sd = 0;                     // sample standard deviation of s, grains
   double rho1 = 0;                   // lag-1 autocorrelation of consecutive sizes (diagnostic)

@@ -17,7 +17,7 @@ struct AvalancheGain {
 };
 std::vector<AvalancheGain> avalanche_gains(const std::vector<AvalancheScene> &scenes);
 
-// One row per scene: shape,W,L,files,n,mean,mean_err,sd,rho1,J,J_err,smin,n_tail,J_tail,
+// One row per scene: shape,W,L,files,n,n_zero,mean,mean_err,sd,rho1,J,J_err,smin,n_tail,J_tail,
 // J_tail_err,ks,gain,gain_err (gain cells empty where NaN), full precision.
 void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &scenes);
 

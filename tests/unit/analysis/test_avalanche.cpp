@@ -34,6 +34,7 @@ TEST(Avalanche, StatisticsOfAKnownSetAreExact) {
   EXPECT_DOUBLE_EQ(st.J, 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(st.J_err, st.mean_err / 9.0);
   // tail s >= 2: excesses 0, 0, 2, mean 2/3: J_tail = 1/(2/3 + 1) = 0.6
+  EXPECT_EQ(st.n_zero, 1u);
   EXPECT_EQ(st.n_tail, 3u);
   EXPECT_DOUBLE_EQ(st.J_tail, 0.6);
   ASSERT_EQ(st.survival.size(), 3u);
@@ -142,17 +143,19 @@ TEST(Avalanche, GainIsTheRatioToTheNoObstacleSceneOfTheSameWidth) {
   for (std::string line; std::getline(lines, line);)
     rows.push_back(cells(line));
   ASSERT_EQ(rows.size(), 4u);
-  ASSERT_EQ(rows[0].size(), 18u);
-  EXPECT_EQ(rows[0][5], "mean");
-  EXPECT_EQ(rows[0][16], "gain");
+  ASSERT_EQ(rows[0].size(), 19u);
+  EXPECT_EQ(rows[0][5], "n_zero");
+  EXPECT_EQ(rows[0][6], "mean");
+  EXPECT_EQ(rows[0][17], "gain");
   for (const auto &r : rows)
     EXPECT_EQ(r.size(), rows[0].size());
   EXPECT_EQ(rows[1][0], "circle");
-  EXPECT_DOUBLE_EQ(std::stod(rows[1][5]), 300.0);
-  EXPECT_DOUBLE_EQ(std::stod(rows[1][16]), 3.0);
-  EXPECT_DOUBLE_EQ(std::stod(rows[1][17]), g[0].gain_err);
-  EXPECT_EQ(rows[2][16], ""); // the reference: no gain
-  EXPECT_EQ(rows[3][17], ""); // no reference at W = 5
+  EXPECT_EQ(rows[1][5], "0");
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][6]), 300.0);
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][17]), 3.0);
+  EXPECT_DOUBLE_EQ(std::stod(rows[1][18]), g[0].gain_err);
+  EXPECT_EQ(rows[2][17], ""); // the reference: no gain
+  EXPECT_EQ(rows[3][18], ""); // no reference at W = 5
 }
 
 TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate) {
@@ -160,8 +163,9 @@ TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate)
     return csd::AvalancheScene{shape, 4, L, 1, csd::avalanche_stats(sizes)};
   };
   const std::vector<csd::AvalancheScene> peaked = {
-      scene("none", 0, {90, 110}), scene("circle", 1.6, {1, 3}), scene("circle", 4.7, {380, 420}),
-      scene("circle", 9.5, {90, 110}), scene("bar10", 1.6, {1, 3}), scene("bar10", 4.7, {9, 11}),
+      scene("none", 0, {90, 110}),      scene("circle", 1.6, {1, 3}),
+      scene("circle", 4.7, {380, 420}), scene("circle", 9.5, {90, 110}),
+      scene("bar10", 1.6, {1, 3}),      scene("bar10", 4.7, {9, 11}),
       scene("bar10", 9.5, {180, 220})};
   std::ostringstream os;
   csd::write_avalanches_summary(os, peaked);
