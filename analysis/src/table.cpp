@@ -230,6 +230,14 @@ json run_json(const RunRow &r, const Units &u) {
   return j;
 }
 
+json runs_json(const std::vector<RunRow> &rows, const Units &u) {
+  json j;
+  j["runs"] = json::array();
+  for (const auto &r : rows)
+    j["runs"].push_back(run_json(r, u));
+  return j;
+}
+
 void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Units &u) {
   // SI tables get "_SI" column names so that they cannot be read back as reduced units.
   bool first = true;
@@ -343,6 +351,14 @@ std::vector<RunRow> read_runs(const std::string &path) {
     rows.push_back(row_from_json(j, path + ":" + std::to_string(lineno)));
   }
   if (rows.empty()) throw ParseError(path, 0, "the table has a header but no runs.");
+  return rows;
+}
+
+std::vector<RunRow> read_all_runs(const std::vector<std::string> &paths) {
+  std::vector<RunRow> rows;
+  for (const auto &p : paths)
+    for (auto &r : read_runs(p))
+      rows.push_back(std::move(r));
   return rows;
 }
 

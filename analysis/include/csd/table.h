@@ -34,12 +34,16 @@ struct Units {
 };
 
 nlohmann::json run_json(const RunRow &r, const Units &u);
+// {"runs": [run_json of each row]}
+nlohmann::json runs_json(const std::vector<RunRow> &rows, const Units &u);
 void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Units &u);
 void write_runs_markdown(std::ostream &os, const std::vector<RunRow> &rows, const Units &u);
 
-// Reads what write_runs_csv (reduced units) or `csd run --json` wrote; several files may be
-// given to the caller, who concatenates. Throws ParseError naming the file and line.
+// Reads what write_runs_csv (reduced units) or `csd run --json` wrote. Throws ParseError naming
+// the file and line.
 std::vector<RunRow> read_runs(const std::string &path);
+// The rows of every file, in the order given.
+std::vector<RunRow> read_all_runs(const std::vector<std::string> &paths);
 
 nlohmann::json shapes_json(const std::vector<ShapeFit> &fits);
 void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits);

@@ -73,6 +73,23 @@ TEST(Table, JsonRoundTripAndSi) {
   EXPECT_NEAR(back[0].Q, 10, 1e-12);
 }
 
+// What csd fit, table, plot, beverloo and replicas read: a CSV and a {"runs": [...]} JSON
+// file (runs_json, as `csd run --json` of several files writes) together, in the order given.
+TEST(Table, ReadAllRunsKeepsTheFilesOrder) {
+  std::ostringstream os;
+  csd::write_runs_csv(os, {sample("circle", 6, 3, 20, 3.7)}, {});
+  TempFile csv(os.str(), ".csv");
+  TempFile json(
+      csd::runs_json({sample("bar8", 4, 2, 10, 1.5), sample("none", 6, 0, 25, 0)}, {}).dump(),
+      ".json");
+  const auto rows = csd::read_all_runs({json.path(), csv.path()});
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].meta.shape, "bar8");
+  EXPECT_EQ(rows[1].meta.shape, "none");
+  EXPECT_EQ(rows[2].meta.shape, "circle");
+  EXPECT_NEAR(rows[2].Q, 20, 1e-12);
+}
+
 TEST(Table, ShapeMarkdownFollowsTableI) {
   std::vector<csd::RunRow> rows;
   for (double q : {10.0, 20.0, 30.0})
