@@ -36,7 +36,21 @@ target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::
                           PRIVATE Eigen3::Eigen)
 silo_warnings(csd)
 
-add_executable(csd_cli cli/main.cpp cli/avalanches.cpp cli/replicas.cpp)
+add_executable(csd_cli
+  cli/main.cpp
+  cli/options.cpp
+  cli/input.cpp
+  cli/run.cpp
+  cli/fit.cpp
+  cli/table.cpp
+  cli/plot.cpp
+  cli/beverloo.cpp
+  cli/convergence.cpp
+  cli/stability.cpp
+  cli/profile.cpp
+  cli/exit.cpp
+  cli/avalanches.cpp
+  cli/replicas.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
 target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
 silo_warnings(csd_cli)

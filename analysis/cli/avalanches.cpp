@@ -40,9 +40,8 @@ CLI::App *add_avalanches(CLI::App &app, AvalancheOptions &opt) {
               "also use avalanche 0 (it starts from the filled silo, not from an unclog)");
   c->add_option("--smin", opt.smin, "first size of the tail fit, grains (default: the median)")
       ->check(CLI::Range(0L, 1000000000L));
-  c->add_flag("--json", opt.json, "JSON output");
-  c->add_option("--plot", opt.plot, "write the figures into this directory");
-  c->add_flag("--no-gnuplot", opt.no_gnuplot, "write data and scripts only");
+  add_format_flags(c, opt.format, {{Format::json, "JSON output"}});
+  add_plot_options(c, opt.plot, "--plot", "write the figures into this directory");
   return c;
 }
 
@@ -51,7 +50,7 @@ int cmd_avalanches(const AvalancheOptions &opt) {
   for (const auto &f : opt.files)
     files.push_back(csd::read_avalanches(f));
   const auto scenes = csd::avalanche_scenes(files, opt.keep_first, opt.smin);
-  if (opt.json) {
+  if (opt.format == Format::json) {
     nlohmann::json j{{"files", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
     for (const auto &f : files) {
       auto row =
@@ -83,12 +82,9 @@ int cmd_avalanches(const AvalancheOptions &opt) {
       std::cout << fmt::format("| {} | {:g} | {:g} | {} | {} |\n", s.shape, s.W, s.L, s.files,
                                stats_row(s.stats));
   }
-  if (!opt.plot.empty()) {
-    csd::PlotOptions po;
-    po.outdir = opt.plot, po.run = !opt.no_gnuplot;
-    for (const auto &f : csd::plot_avalanches(scenes, "avalanches", po))
+  if (!opt.plot.dir.empty())
+    for (const auto &f : csd::plot_avalanches(scenes, "avalanches", opt.plot.options()))
       std::cerr << f << "\n";
-  }
   return 0;
 }
 

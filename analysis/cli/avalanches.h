@@ -1,6 +1,8 @@
 // csd avalanches: the subcommand's options and its body.
 #pragma once
 
+#include "options.h"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -10,11 +12,10 @@ namespace csdcli {
 
 struct AvalancheOptions {
   std::vector<std::string> files;
-  bool keep_first = false; // avalanche 0 starts from the filled silo, not from an unclog
-  long smin = -1;          // tail start, grains (-1: the median)
-  bool json = false;
-  std::string plot; // directory for the figures ("" = none)
-  bool no_gnuplot = false;
+  bool keep_first = false;      // avalanche 0 starts from the filled silo, not from an unclog
+  long smin = -1;               // tail start, grains (-1: the median)
+  Format format = Format::text; // text: Markdown
+  PlotArgs plot;                // survival, <s> against L
 };
 
 // Registers `avalanches` on app, filling opt when parsed.

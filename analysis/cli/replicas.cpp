@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
-#include <iostream>
+#include <ostream>
 
 namespace csdcli {
 
@@ -18,41 +18,26 @@ CLI::App *add_replicas(CLI::App &app, ReplicaOptions &opt) {
       "Replicas (runs of one shape, W and L with other seeds, from csd run --csv/--json): the "
       "spread of Q, dF/dt and the per-run C_SD against their quoted errors; pull_sd = 1 when "
       "the errors are right (csd/replicas.h)");
-  c->add_option("runs", opt.files, "per-run CSV or JSON files")
-      ->required()
-      ->check(CLI::ExistingFile);
-  c->add_option("--g", opt.g, "gravity in the input's units")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  c->add_option("--min-grains", opt.sel.min_window_grains,
-                "leave out runs whose window discharged fewer grains, as csd fit does")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_run_tables(c, opt.runs)->check(CLI::ExistingFile);
   c->add_option("--min-runs", opt.min_runs, "scenes with fewer replicas are not listed")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{2}, std::size_t{1000000}));
-  c->add_flag("--csv", opt.csv, "CSV (docs/results/replicas.csv) instead of Markdown");
-  c->add_option("-o,--output", opt.out, "write to this file instead of stdout");
+  add_format_flags(c, opt.format,
+                   {{Format::csv, "CSV (docs/results/replicas.csv) instead of Markdown"}});
+  add_output_option(c, opt.out);
   return c;
 }
 
 int cmd_replicas(const ReplicaOptions &opt) {
-  std::vector<csd::RunRow> rows;
-  for (const auto &f : opt.files)
-    for (auto &r : csd::read_runs(f))
-      rows.push_back(std::move(r));
-  const auto sets = csd::replica_sets(rows, opt.g, opt.sel, opt.min_runs);
+  const auto sets =
+      csd::replica_sets(csd::read_all_runs(opt.runs.files), opt.runs.g, opt.runs.sel, opt.min_runs);
   if (sets.empty())
     throw csd::AnalysisError("No scene (shape, W, L) has " + std::to_string(opt.min_runs) +
                              " or more runs that enter a C_SD fit; run replicas (inputs/sweep "
                              "--replicas K) or lower --min-runs.");
   std::ofstream file;
-  if (!opt.out.empty()) {
-    file.open(opt.out);
-    if (!file) throw csd::InputError("Cannot write " + opt.out + "; check the directory exists.");
-  }
-  std::ostream &os = opt.out.empty() ? std::cout : file;
-  if (opt.csv) {
+  std::ostream &os = output(opt.out, file);
+  if (opt.format == Format::csv) {
     os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
           "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
           "dfdt_excess_sd\n";

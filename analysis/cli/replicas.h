@@ -1,7 +1,7 @@
 // csd replicas: the subcommand's options and its body.
 #pragma once
 
-#include "csd/csdfit.h"
+#include "options.h"
 
 #include <CLI/CLI.hpp>
 
@@ -11,12 +11,10 @@
 namespace csdcli {
 
 struct ReplicaOptions {
-  std::vector<std::string> files;
-  double g = 1.0;
-  csd::FitSelection sel;
+  RunTables runs;
   std::size_t min_runs = 3;
-  bool csv = false;
-  std::string out; // "" = stdout
+  Format format = Format::text; // text: Markdown
+  std::string out;              // "" = stdout
 };
 
 // Registers `replicas` on app, filling opt when parsed.

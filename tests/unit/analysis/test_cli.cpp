@@ -246,6 +246,78 @@ TEST(Cli, OptionValuesAreValidated) {
   EXPECT_EQ(ok.status, 0) << ok.out;
 }
 
+// Two output formats at once are refused by the parser (exit 2, both flags named), not one of
+// them silently picked.
+TEST(Cli, OutputFormatsExcludeEachOther) {
+  const std::string series = data("series.txt");
+  TempFile runs(run_csd("run " + series + " --csv --shape circle --W 5 --L 3.5").out, ".csv");
+  for (const auto &[args, a, b] : std::vector<std::array<std::string, 3>>{
+           {"run " + series + " --json --csv", "--json", "--csv"},
+           {"run " + series + " --markdown --json", "--markdown", "--json"},
+           {"fit " + runs.path() + " --csv --markdown", "--csv", "--markdown"},
+           {"convergence " + series + " --csv --json", "--csv", "--json"}}) {
+    const auto r = run_csd(args, true);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(a), std::string::npos) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(b), std::string::npos) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("excludes"), std::string::npos) << args << "\n" << r.out;
+  }
+  EXPECT_EQ(run_csd("fit " + runs.path() + " --markdown").status, 0);
+}
+
+// Option values the subcommands once checked by hand, after reading their input, now refused by
+// the parser: exit 2, the option named, before any file is read (the files here do not exist,
+// so a check after reading would fail on them instead).
+TEST(Cli, NamesAndNeedsAreCheckedByTheParser) {
+  const std::string none = data("no-such-file.csv");
+  for (const auto &[args, option] : std::vector<std::pair<std::string, std::string>>{
+           {"table " + none + " --format xml", "--format"},
+           {"stability --kn 2e5 --gamma-n 50 --model hook", "--model"},
+           {"stability --kn 2e5 --gamma-n 50 --partner floor", "--partner"},
+           {"run " + none + " --shape hexagon", "--shape"},
+           {"convergence " + none + " --shape hexagon", "--shape"},
+           {"fit " + none + " --target-error 0.01", "--target-error requires --walltimes"},
+           {"fit " + none + " --error-curve c.csv", "--error-curve requires --walltimes"},
+           // CLI11's positive check let NaN through, into a failed replica fit (exit 1)
+           {"replicas " + data("series.txt") + " --g nan", "--g"},
+           {"replicas " + data("series.txt") + " --min-grains inf", "--min-grains"}}) {
+    const auto r = run_csd(args, true);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(option), std::string::npos) << args << "\n" << r.out;
+  }
+  const auto s = run_csd("stability --kn 2e5 --gamma-n 50 --model hooke --partner wall --json");
+  ASSERT_EQ(s.status, 0) << s.out;
+  EXPECT_EQ(json::parse(s.out)["partner"], "wall");
+  EXPECT_EQ(run_csd("table " + none + " --format json", true).status, 1); // no such file
+}
+
+// -o into a directory that does not exist: the same message and exit status in every
+// subcommand (replicas and fit --error-curve said 2, the others 1).
+TEST(Cli, UnwritableOutputIsOneError) {
+  std::string csv = "source,shape,W,L,seed,tmin,tmax,Q,Q_err,dFdt,dFdt_err\n"; // three replicas
+  for (int seed : {1, 2, 3})
+    csv += "r" + std::to_string(seed) + ",circle,6,3," + std::to_string(seed) + ",0,50," +
+           std::to_string(10 + 0.1 * seed) + ",0.1," + std::to_string(-1.5 - 0.02 * seed) +
+           ",0.05\n";
+  TempFile runs(csv, ".csv");
+  TempFile walltimes("scene\twall_s\nr1\t60\n", ".tsv");
+  const std::string bad = ::testing::TempDir() + "no-such-dir/out.txt";
+  for (const std::string &args :
+       {"run " + data("series.txt") + " --shape circle --csv -o " + bad,
+        "fit " + runs.path() + " -o " + bad, "table " + runs.path() + " -o " + bad,
+        "replicas " + runs.path() + " -o " + bad,
+        "fit " + runs.path() + " --walltimes " + walltimes.path() + " --error-curve " + bad}) {
+    const auto r = run_csd(args, true);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.out;
+    EXPECT_NE(
+        r.out.find("csd: error: Cannot write " + bad + "; check that the output directory exists."),
+        std::string::npos)
+        << args << "\n"
+        << r.out;
+  }
+  EXPECT_EQ(run_csd("replicas " + runs.path()).status, 0); // the table itself is fine
+}
+
 TEST(Cli, StiffDampingIsRefusedFast) {
   const auto r = run_csd("stability --kn 2e5 --gamma-n 1e12", true);
   EXPECT_EQ(r.status, 2) << r.out;

@@ -1,0 +1,37 @@
+// csd fit: the subcommand's options and its body.
+#pragma once
+
+#include "options.h"
+
+#include "csd/csdmodel.h"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace csdcli {
+
+// The error against run time (csd/budget.h).
+struct BudgetOptions {
+  std::optional<double> target;       // C_SD error asked for
+  std::vector<std::string> walltimes; // tables of scene, wall_s
+  int ranks = 1;
+  std::string curve; // CSV of the measured error curve, "" = none
+};
+
+struct FitOptions {
+  RunTables runs;
+  Format format = Format::text;
+  std::string out; // "" = stdout
+  csd::CsdModelOptions model;
+  BudgetOptions budget;
+};
+
+// Registers `fit` on app, filling opt when parsed.
+CLI::App *add_fit(CLI::App &app, FitOptions &opt);
+// Runs it: C_SD per shape, its model in L and W and, if asked, the budget for an error.
+int cmd_fit(const FitOptions &opt);
+
+} // namespace csdcli
