@@ -3,14 +3,12 @@
 
 #include "csd/avalanche.h"
 #include "csd/avalanche_table.h"
-#include "csd/errors.h"
 #include "csd/plot.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 
 namespace csdcli {
@@ -45,18 +43,14 @@ CLI::App *add_avalanches(CLI::App &app, AvalancheOptions &opt) {
               "also use avalanche 0 (it starts from the filled silo, not from an unclog)");
   c->add_option("--smin", opt.smin, "first size of the tail fit, grains (default: the median)")
       ->check(CLI::Range(0L, 1000000000L));
-  auto *json = c->add_flag("--json", opt.json, "JSON output");
-  c->add_flag("--csv", opt.csv,
-              "the scene table as CSV (docs/results/avalanches.csv: shape,W,L,files,n,mean,...,"
-              "gain,gain_err)")
-      ->excludes(json);
-  c->add_flag("--markdown", opt.markdown,
-              "the scene table and the findings in sentences (a report's section)")
-      ->excludes(json)
-      ->excludes("--csv");
-  c->add_option("-o,--output", opt.output, "write the output to this file");
-  c->add_option("--plot", opt.plot, "write the figures into this directory");
-  c->add_flag("--no-gnuplot", opt.no_gnuplot, "write data and scripts only");
+  add_format_flags(c, opt.format,
+                   {{Format::json, "JSON output"},
+                    {Format::csv, "the scene table as CSV (docs/results/avalanches.csv: "
+                                  "shape,W,L,files,n,n_zero,mean,...,gain,gain_err)"},
+                    {Format::markdown, "the scene table and the findings in sentences (a "
+                                       "report's section)"}});
+  add_output_option(c, opt.output);
+  add_plot_options(c, opt.plot, "--plot", "write the figures into this directory");
   return c;
 }
 
@@ -66,18 +60,14 @@ int cmd_avalanches(const AvalancheOptions &opt) {
     files.push_back(csd::read_avalanches(f));
   const auto scenes = csd::avalanche_scenes(files, opt.keep_first, opt.smin);
   std::ofstream file;
-  if (!opt.output.empty()) {
-    file.open(opt.output);
-    if (!file) throw csd::ToolError("Cannot write " + opt.output + "; check the directory.");
-  }
-  std::ostream &out = opt.output.empty() ? std::cout : file;
-  if (opt.csv) {
+  std::ostream &out = output(opt.output, file);
+  if (opt.format == Format::csv) {
     csd::write_avalanches_csv(out, scenes);
-  } else if (opt.markdown) {
+  } else if (opt.format == Format::markdown) {
     csd::write_avalanches_markdown(out, scenes);
     out << "\n";
     csd::write_avalanches_summary(out, scenes);
-  } else if (opt.json) {
+  } else if (opt.format == Format::json) {
     nlohmann::json j{{"files", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
     for (const auto &f : files) {
       auto row =
@@ -97,10 +87,13 @@ int cmd_avalanches(const AvalancheOptions &opt) {
     out << j.dump(2) << "\n";
   } else {
     const std::string head = "| n | <s> | rho1 | J | smin | n_tail | J_tail | KS |";
-    std::string rule = "|";
-    for (int column = 0; column < 13; column++)
-      rule += "---|";
-    out << "| file | shape | W | L | seed " << head << "\n" << rule << "\n";
+    auto rule = [](int columns) {
+      std::string r = "|";
+      for (int k = 0; k < columns; k++)
+        r += "---|";
+      return r + "\n";
+    };
+    out << "| file | shape | W | L | seed " << head << "\n" << rule(13);
     for (const auto &f : files)
       out << fmt::format(
           "| {} | {} | {:g} | {:g} | {} | {} |\n", f.path, f.shape, f.W, f.L, f.seed,
@@ -108,12 +101,9 @@ int cmd_avalanches(const AvalancheOptions &opt) {
     out << "\n";
     csd::write_avalanches_markdown(out, scenes);
   }
-  if (!opt.plot.empty()) {
-    csd::PlotOptions po;
-    po.outdir = opt.plot, po.run = !opt.no_gnuplot;
-    for (const auto &f : csd::plot_avalanches(scenes, "avalanches", po))
+  if (!opt.plot.dir.empty())
+    for (const auto &f : csd::plot_avalanches(scenes, "avalanches", opt.plot.options()))
       std::cerr << f << "\n";
-  }
   return 0;
 }
 

@@ -1,6 +1,8 @@
 // csd avalanches: the subcommand's options and its body.
 #pragma once
 
+#include "options.h"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -10,14 +12,11 @@ namespace csdcli {
 
 struct AvalancheOptions {
   std::vector<std::string> files;
-  bool keep_first = false; // avalanche 0 starts from the filled silo, not from an unclog
-  long smin = -1;          // tail start, grains (-1: the median)
-  bool json = false;
-  bool csv = false;      // the scene table as CSV
-  bool markdown = false; // the scene table and the findings, for a report
-  std::string output;    // file for the output ("" = standard output)
-  std::string plot;      // directory for the figures ("" = none)
-  bool no_gnuplot = false;
+  bool keep_first = false;      // avalanche 0 starts from the filled silo, not from an unclog
+  long smin = -1;               // tail start, grains (-1: the median)
+  Format format = Format::text; // text: the file and scene tables; csv, markdown: the scenes
+  std::string output;           // -o FILE ("" = standard output)
+  PlotArgs plot;                // survival, <s> against L
 };
 
 // Registers `avalanches` on app, filling opt when parsed.
