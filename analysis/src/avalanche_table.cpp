@@ -78,7 +78,7 @@ void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScen
     const std::string gain = std::isnan(gains[k].gain)
                                  ? (sc.shape == "none" ? "1 (reference)" : "-")
                                  : fmt::format("{:.2g} ± {:.1g}", gains[k].gain, gains[k].gain_err);
-    os << fmt::format("| {} | {:g} | {} | {} | {} ({}) | {:.0f} ± {:.0f} | {:.2g} ± {:.1g} | {} | "
+    os << fmt::format("| {} | {:g} | {} | {} | {} ({}) | {:.3g} ± {:.2g} | {:.2g} ± {:.1g} | {} | "
                       "{:.2g} ± {:.1g} ({:.2f}) | {:.2f} |\n",
                       sc.shape, sc.W, sc.shape == "none" ? "-" : fmt::format("{:g}", sc.L),
                       sc.files, s.n, s.n_zero, s.mean, s.mean_err, s.J, s.J_err, gain, s.J_tail,
@@ -99,8 +99,8 @@ void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene
     for (const auto &sc : scenes) {
       if (sc.W != W) continue;
       if (sc.shape == "none")
-        os << fmt::format("* no obstacle: <s> = {:.0f} ± {:.0f} grains ({} avalanches, {} "
-                          "run{})\n",
+        os << fmt::format("* no obstacle: <s> = {:.3g} ± {:.2g} grains ({} avalanches, {} "
+                          "run{}).\n",
                           sc.stats.mean, sc.stats.mean_err, sc.stats.n, sc.files,
                           sc.files == 1 ? "" : "s");
       else if (std::find(shapes.begin(), shapes.end(), sc.shape) == shapes.end())
@@ -120,11 +120,11 @@ void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene
                                     ? fmt::format("1 height, L = {:g} d", hi.first)
                                     : fmt::format("{} heights, L = {:g}-{:g} d", byL.size(),
                                                   byL.begin()->first, byL.rbegin()->first);
-      std::string line = fmt::format("* {} ({}): <s> largest at L = {:g} d ({:.0f} ± {:.0f}, {})",
+      std::string line = fmt::format("* {} ({}): <s> largest at L = {:g} d ({:.3g} ± {:.2g}, {})",
                                      shape, range, hi.first, scenes[hi.second].stats.mean,
                                      scenes[hi.second].stats.mean_err, gain_text(gains[hi.second]));
       if (byL.size() > 1)
-        line += fmt::format(", smallest at L = {:g} d ({:.0f} ± {:.0f}, {})", lo.first,
+        line += fmt::format(", smallest at L = {:g} d ({:.3g} ± {:.2g}, {})", lo.first,
                             scenes[lo.second].stats.mean, scenes[lo.second].stats.mean_err,
                             gain_text(gains[lo.second]));
       if (byL.size() > 2) {

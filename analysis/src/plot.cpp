@@ -388,17 +388,17 @@ std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scen
       o << "\n\n";
     }
   }
-  c << "set grid\nset key outside right\nset xlabel 'L (d)'\nset ylabel '<s> (grains)'\nplot ";
+  // log scale: an obstacle changes <s> by orders of magnitude
+  c << "set grid\nset logscale y\nset key outside right\nset xlabel 'L (d)'\n"
+    << "set ylabel '<s> (grains)'\nplot ";
   std::size_t idx = 0;
   for (const auto &[key, v] : by) {
     c << (idx ? ", " : "") << "'" << ldat << "' index " << idx << " u 1:2:3 w yerrorlines pt "
       << idx + 5 << " lc " << idx + 1 << " t '" << key.first << ", W = " << key.second << "'";
-    const auto n = none.find(key.second);
-    if (n != none.end())
-      c << ", " << n->second->stats.mean << " dt 3 lc " << idx + 1
-        << " t 'no obstacle, W = " << key.second << "'";
     ++idx;
   }
+  for (const auto &[W, n] : none) // one line per width, whatever the shapes
+    c << ", " << n->stats.mean << " dt 3 lw 2 lc rgb 'black' t 'no obstacle, W = " << W << "'";
   for (auto &f : gnuplot_figure(stem + "_vs_L", c.str(), "900,600", opt))
     files.push_back(f);
   return files;

@@ -10,8 +10,11 @@ res=$(cd "$here/../results" && pwd)
 csd=${1:-${SILO_CSD:-csd}}
 command -v "$csd" >/dev/null || { echo "make.sh: no csd ($csd); give its path" >&2; exit 2; }
 [[ $csd != */* ]] || csd=$(realpath "$csd") # it runs from docs/
-files=("$res"/avalanches/*.avalanches.txt)
-[[ -e ${files[0]} ]] || { echo "make.sh: no docs/results/avalanches/*.avalanches.txt" >&2; exit 2; }
+# the no-obstacle runs first: the tables list scenes in the order of the files
+shopt -s nullglob
+files=("$res"/avalanches/none_*.avalanches.txt)
+for f in "$res"/avalanches/*.avalanches.txt; do [[ $(basename "$f") == none_* ]] || files+=("$f"); done
+((${#files[@]})) || { echo "make.sh: no docs/results/avalanches/*.avalanches.txt" >&2; exit 2; }
 figs=$here/figs
 mkdir -p "$figs"
 rm -f "$figs"/*

@@ -171,7 +171,7 @@ TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate)
   csd::write_avalanches_summary(os, peaked);
   const std::string text = os.str();
   EXPECT_NE(text.find("At W = 4 d:"), std::string::npos) << text;
-  EXPECT_NE(text.find("* no obstacle: <s> = 100 ± 10 grains (2 avalanches, 1 run)"),
+  EXPECT_NE(text.find("* no obstacle: <s> = 100 ± 10 grains (2 avalanches, 1 run)."),
             std::string::npos)
       << text;
   // circle: 400 +- 20 at 4.7 d against 2 +- 1 and 100 +- 10: (400-2)/hypot(20,1) = 19.9,
