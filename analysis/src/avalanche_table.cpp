@@ -19,6 +19,12 @@ std::string gain_text(const AvalancheGain &g) {
                             : fmt::format("gain {:.2g} ± {:.1g}", g.gain, g.gain_err);
 }
 
+// "v ± e" with e to two significant digits and v to the same decimal place.
+std::string pm(double v, double e) {
+  const int decimals = e > 0 ? std::max(0, 1 - static_cast<int>(std::floor(std::log10(e)))) : 0;
+  return fmt::format("{:.{}f} ± {:.{}f}", v, decimals, e, decimals);
+}
+
 // Distance of two means in standard errors of their difference.
 double sigmas(const AvalancheStats &a, const AvalancheStats &b) {
   return std::abs(a.mean - b.mean) / std::hypot(a.mean_err, b.mean_err);
@@ -78,10 +84,10 @@ void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScen
     const std::string gain = std::isnan(gains[k].gain)
                                  ? (sc.shape == "none" ? "1 (reference)" : "-")
                                  : fmt::format("{:.2g} ± {:.1g}", gains[k].gain, gains[k].gain_err);
-    os << fmt::format("| {} | {:g} | {} | {} | {} ({}) | {:.3g} ± {:.2g} | {:.2g} ± {:.1g} | {} | "
+    os << fmt::format("| {} | {:g} | {} | {} | {} ({}) | {} | {:.2g} ± {:.1g} | {} | "
                       "{:.2g} ± {:.1g} ({:.2f}) | {:.2f} |\n",
                       sc.shape, sc.W, sc.shape == "none" ? "-" : fmt::format("{:g}", sc.L),
-                      sc.files, s.n, s.n_zero, s.mean, s.mean_err, s.J, s.J_err, gain, s.J_tail,
+                      sc.files, s.n, s.n_zero, pm(s.mean, s.mean_err), s.J, s.J_err, gain, s.J_tail,
                       s.J_tail_err, s.ks, s.rho1);
   }
 }
@@ -99,9 +105,8 @@ void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene
     for (const auto &sc : scenes) {
       if (sc.W != W) continue;
       if (sc.shape == "none")
-        os << fmt::format("* no obstacle: <s> = {:.3g} ± {:.2g} grains ({} avalanches, {} "
-                          "run{}).\n",
-                          sc.stats.mean, sc.stats.mean_err, sc.stats.n, sc.files,
+        os << fmt::format("* no obstacle: <s> = {} grains ({} avalanches, {} run{}).\n",
+                          pm(sc.stats.mean, sc.stats.mean_err), sc.stats.n, sc.files,
                           sc.files == 1 ? "" : "s");
       else if (std::find(shapes.begin(), shapes.end(), sc.shape) == shapes.end())
         shapes.push_back(sc.shape);
@@ -120,13 +125,13 @@ void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene
                                     ? fmt::format("1 height, L = {:g} d", hi.first)
                                     : fmt::format("{} heights, L = {:g}-{:g} d", byL.size(),
                                                   byL.begin()->first, byL.rbegin()->first);
-      std::string line = fmt::format("* {} ({}): <s> largest at L = {:g} d ({:.3g} ± {:.2g}, {})",
-                                     shape, range, hi.first, scenes[hi.second].stats.mean,
-                                     scenes[hi.second].stats.mean_err, gain_text(gains[hi.second]));
+      const auto value = [&](std::size_t k) {
+        return pm(scenes[k].stats.mean, scenes[k].stats.mean_err) + ", " + gain_text(gains[k]);
+      };
+      std::string line = fmt::format("* {} ({}): <s> largest at L = {:g} d ({})", shape, range,
+                                     hi.first, value(hi.second));
       if (byL.size() > 1)
-        line += fmt::format(", smallest at L = {:g} d ({:.3g} ± {:.2g}, {})", lo.first,
-                            scenes[lo.second].stats.mean, scenes[lo.second].stats.mean_err,
-                            gain_text(gains[lo.second]));
+        line += fmt::format(", smallest at L = {:g} d ({})", lo.first, value(lo.second));
       if (byL.size() > 2) {
         const auto &top = scenes[hi.second].stats;
         line += hi.first != byL.begin()->first && hi.first != byL.rbegin()->first

@@ -177,7 +177,7 @@ TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate)
   // circle: 400 +- 20 at 4.7 d against 2 +- 1 and 100 +- 10: (400-2)/hypot(20,1) = 19.9,
   // (400-100)/hypot(20,10) = 13.4
   EXPECT_NE(text.find("* circle (3 heights, L = 1.6-9.5 d): <s> largest at L = 4.7 d (400 ± 20, "
-                      "gain 4 ± 0.4), smallest at L = 1.6 d (2 ± 1, gain 0.02 ± 0.01); the "
+                      "gain 4 ± 0.4), smallest at L = 1.6 d (2.0 ± 1.0, gain 0.02 ± 0.01); the "
                       "largest is at an intermediate height, 19.9 and 13.4 standard errors"),
             std::string::npos)
       << text;
