@@ -54,7 +54,8 @@ inline csd::Series synthetic_discharge(const DischargeSpec &p, std::mt19937_64 &
   const double te = p.t_end(), tlast = te + p.after;
   const auto n = static_cast<std::size_t>(std::floor(tlast / p.dt + 1e-9)) + 1;
   // Stationary starts: every noise is drawn from its stationary distribution at t = 0.
-  const double a1 = 2 * p.r_osc * std::cos(2 * M_PI * p.dt / p.period), a2 = -p.r_osc * p.r_osc;
+  const double pi = std::acos(-1.0);
+  const double a1 = 2 * p.r_osc * std::cos(2 * pi * p.dt / p.period), a2 = -p.r_osc * p.r_osc;
   // variance of the AR(2) x_i = a1 x_{i-1} + a2 x_{i-2} + e_i per unit innovation variance
   const double g0 = (1 - a2) / ((1 + a2) * ((1 - a2) * (1 - a2) - a1 * a1));
   const double phi_slow = std::exp(-p.dt / p.tau_slow), phi_surf = 0.9;
