@@ -4,6 +4,7 @@
 #include "csd/replicas.h"
 #include "csd/table.h"
 
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -48,7 +49,8 @@ std::vector<std::string> gnuplot_figure(const std::string &stem, const std::stri
   const std::string gp = join(opt.outdir, stem + ".gp");
   {
     auto o = open_out(gp);
-    o << "# Written by csd; rerun with: gnuplot " << stem << ".gp (in " << opt.outdir << ")\n"
+    // no directory: the script is committed with the reports and runs wherever it lies
+    o << "# Written by csd; rerun with: gnuplot " << stem << ".gp (in this directory)\n"
       << "set terminal pngcairo size " << size << " enhanced font ',10'\n"
       << "set output '" << stem << ".png'\n"
       << body << "\nset terminal svg size " << size << " enhanced\n"
@@ -360,9 +362,11 @@ std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scen
   }
   b << "set grid\nset logscale y\nset key outside right\nset xlabel 'avalanche size s (grains)'\n"
     << "set ylabel 'P(S >= s)'\nplot ";
+  // gnuplot cycles 8 colours: the dash pattern tells the scenes beyond 8 apart
   for (std::size_t k = 0; k < scenes.size(); k++)
-    b << (k ? ", " : "") << "'" << sdat << "' index " << k << " u 1:2 w steps lw 2 t '"
-      << scenes[k].shape << ", W " << scenes[k].W << ", L " << scenes[k].L << "'";
+    b << (k ? ", " : "") << "'" << sdat << "' index " << k << " u 1:2 w steps lw 2 lc " << k % 8 + 1
+      << " dt " << k / 8 + 1 << " t '" << scenes[k].shape << ", W " << scenes[k].W
+      << (scenes[k].shape == "none" ? std::string() : fmt::format(", L {:g}", scenes[k].L)) << "'";
   for (auto &f : gnuplot_figure(stem + "_survival", b.str(), "900,600", opt))
     files.push_back(f);
 

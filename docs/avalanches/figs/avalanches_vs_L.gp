@@ -1,4 +1,4 @@
-# Written by csd; rerun with: gnuplot avalanches_vs_L.gp (in /work/main/docs/avalanches/figs)
+# Written by csd; rerun with: gnuplot avalanches_vs_L.gp (in this directory)
 set terminal pngcairo size 900,600 enhanced font ',10'
 set output 'avalanches_vs_L.png'
 set grid

@@ -1,4 +1,4 @@
-# Written by csd; rerun with: gnuplot beverloo.gp (in /work/main/docs/reproduction/figs)
+# Written by csd; rerun with: gnuplot beverloo.gp (in this directory)
 set terminal pngcairo size 800,600 enhanced font ',10'
 set output 'beverloo.png'
 set grid

@@ -1,4 +1,4 @@
-# Written by csd; rerun with: gnuplot csd_vs_L_bar12.gp (in /work/main/docs/reproduction/figs)
+# Written by csd; rerun with: gnuplot csd_vs_L_bar12.gp (in this directory)
 set terminal pngcairo size 800,600 enhanced font ',10'
 set output 'csd_vs_L_bar12.png'
 set grid

@@ -1,4 +1,4 @@
-# Written by csd; rerun with: gnuplot dfdt_vs_Q.gp (in /work/main/docs/reproduction/figs)
+# Written by csd; rerun with: gnuplot dfdt_vs_Q.gp (in this directory)
 set terminal pngcairo size 800,600 enhanced font ',10'
 set output 'dfdt_vs_Q.png'
 set grid

@@ -1,4 +1,4 @@
-# Written by csd; rerun with: gnuplot q_dfdt_vs_L_bar4.gp (in /work/main/docs/reproduction/figs)
+# Written by csd; rerun with: gnuplot q_dfdt_vs_L_bar4.gp (in this directory)
 set terminal pngcairo size 800,800 enhanced font ',10'
 set output 'q_dfdt_vs_L_bar4.png'
 set multiplot layout 2,1 title 'bar4'

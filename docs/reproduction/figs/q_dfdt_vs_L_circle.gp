@@ -1,4 +1,4 @@
-# Written by csd; rerun with: gnuplot q_dfdt_vs_L_circle.gp (in /work/main/docs/reproduction/figs)
+# Written by csd; rerun with: gnuplot q_dfdt_vs_L_circle.gp (in this directory)
 set terminal pngcairo size 800,800 enhanced font ',10'
 set output 'q_dfdt_vs_L_circle.png'
 set multiplot layout 2,1 title 'circle'
