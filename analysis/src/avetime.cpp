@@ -7,6 +7,29 @@
 
 namespace csd {
 
+namespace detail {
+
+void columns_differ(const std::string &path, std::size_t header_line, std::size_t first_line) {
+  throw ParseError(path, header_line,
+                   "this block's columns differ from those of the first block (line " +
+                       std::to_string(first_line) +
+                       "); keep one kind of output per file or split the file.");
+}
+
+void no_row_column(const std::string &path) {
+  throw ParseError(path, 0,
+                   "--row applies to vector-mode files only; this file has no 'Row' "
+                   "column: drop --row.");
+}
+
+void no_such_row(const std::string &path, std::size_t row) {
+  throw ParseError(path, 0,
+                   "no vector row number " + std::to_string(row) +
+                       " in the file; choose an existing --row.");
+}
+
+} // namespace detail
+
 namespace {
 
 std::string trim(std::string_view s) {
@@ -71,14 +94,14 @@ AveTimeBlock start_block(const std::vector<Comment> &comments, const std::string
 
 } // namespace
 
-AveTimeFile read_avetime(const std::string &path, Progress progress) {
-  AveTimeFile file;
-  file.path = path;
+void scan_avetime(const std::string &path, AveTimeSink &sink, Progress progress) {
   LineReader in(path, std::move(progress));
   std::string_view line;
   std::vector<Comment> comments;
-  std::vector<double> nums;
-  AveTimeBlock *cur = nullptr;
+  std::vector<double> nums, row;
+  bool in_block = false, any_block = false;
+  AveTimeMode mode = AveTimeMode::Scalar;
+  std::size_t nc = 0, header_line = 0;
   std::size_t rows_left = 0; // vector mode: rows still expected for the current step
   double step = 0;
   while (in.next(line)) {
@@ -91,35 +114,32 @@ AveTimeFile read_avetime(const std::string &path, Progress progress) {
                          "a header line where " + std::to_string(rows_left) +
                              " more vector rows were expected; the previous block is "
                              "truncated: delete its last step or rerun.");
-      if (cur) { // a header after data: a new block begins
-        cur = nullptr;
+      if (in_block) { // a header after data: a new block begins
+        in_block = false;
         comments.clear();
       }
       comments.push_back({trim(line.substr(first + 1)), in.line_number()});
       continue;
     }
-    if (!cur) {
-      file.blocks.push_back(start_block(comments, path, in.line_number()));
-      cur = &file.blocks.back();
+    if (!in_block) {
+      AveTimeBlock b = start_block(comments, path, in.line_number());
+      mode = b.mode;
+      nc = b.table.columns.size();
+      header_line = b.header_line;
+      // Rows ~ file size / this line's length (+10 %), for the first block only.
+      const std::size_t hint =
+          !any_block && in.plain_size() > 0
+              ? static_cast<std::size_t>(1.1 * static_cast<double>(in.plain_size()) /
+                                         static_cast<double>(line.size() + 1))
+              : 0;
+      sink.begin_block(std::move(b), hint);
+      in_block = any_block = true;
       comments.clear();
-      if (file.blocks.size() == 1 && in.plain_size() > 0) {
-        // Rows ~ file size / this line's length (+10 %): one allocation for the whole table.
-        const auto rows = static_cast<std::size_t>(1.1 * static_cast<double>(in.plain_size()) /
-                                                   static_cast<double>(line.size() + 1));
-        cur->table.values.reserve(rows * cur->table.columns.size());
-        cur->table.lines.reserve(rows);
-        advise_huge_pages(cur->table.values.data(),
-                          rows * cur->table.columns.size() * sizeof(double));
-        advise_huge_pages(cur->table.lines.data(), rows * sizeof(std::size_t));
-      }
     }
     parse_numbers(line, nums, path, in.line_number());
-    Table &t = cur->table;
-    const std::size_t nc = t.columns.size();
-    if (cur->mode == AveTimeMode::Scalar) {
-      if (nums.size() != nc) wrong_count(path, in.line_number(), nums.size(), nc, cur->header_line);
-      t.values.insert(t.values.end(), nums.begin(), nums.end());
-      t.lines.push_back(in.line_number());
+    if (mode == AveTimeMode::Scalar) {
+      if (nums.size() != nc) wrong_count(path, in.line_number(), nums.size(), nc, header_line);
+      sink.row(nums.data(), nums.size(), in.line_number());
     } else if (rows_left == 0) {
       if (nums.size() != 2 || nums[1] < 1 || nums[1] > kMaxCount || nums[1] != std::floor(nums[1]))
         throw ParseError(path, in.line_number(),
@@ -129,10 +149,10 @@ AveTimeFile read_avetime(const std::string &path, Progress progress) {
       rows_left = static_cast<std::size_t>(nums[1]);
     } else {
       if (nums.size() != nc - 1)
-        wrong_count(path, in.line_number(), nums.size(), nc - 1, cur->header_line);
-      t.values.push_back(step);
-      t.values.insert(t.values.end(), nums.begin(), nums.end());
-      t.lines.push_back(in.line_number());
+        wrong_count(path, in.line_number(), nums.size(), nc - 1, header_line);
+      row.assign(1, step);
+      row.insert(row.end(), nums.begin(), nums.end());
+      sink.row(row.data(), row.size(), in.line_number());
       --rows_left;
     }
   }
@@ -141,11 +161,35 @@ AveTimeFile read_avetime(const std::string &path, Progress progress) {
                      "the file ends " + std::to_string(rows_left) +
                          " rows short of the last vector-mode step; the run was interrupted: "
                          "delete that step or rerun.");
-  if (file.blocks.empty())
+  if (!any_block)
     throw ParseError(path, 0,
                      "no data lines; the run wrote nothing yet or this is not a fix "
                      "ave/time file.");
-  return file;
+}
+
+void AveTimeCollector::begin_block(AveTimeBlock block, std::size_t rows_hint) {
+  file_.blocks.push_back(std::move(block));
+  Table &t = file_.blocks.back().table;
+  const std::size_t rows = std::min(rows_hint, max_reserve_);
+  if (rows == 0) return;
+  // One allocation for the whole table, backed by huge pages (see advise_huge_pages).
+  t.values.reserve(rows * t.columns.size());
+  t.lines.reserve(rows);
+  advise_huge_pages(t.values.data(), rows * t.columns.size() * sizeof(double));
+  advise_huge_pages(t.lines.data(), rows * sizeof(std::size_t));
+}
+
+void AveTimeCollector::row(const double *values, std::size_t n, std::size_t line) {
+  Table &t = file_.blocks.back().table;
+  t.values.insert(t.values.end(), values, values + n);
+  t.lines.push_back(line);
+  ++rows_;
+}
+
+AveTimeFile read_avetime(const std::string &path, Progress progress) {
+  AveTimeCollector c(path);
+  scan_avetime(path, c, std::move(progress));
+  return c.take();
 }
 
 Table merge_blocks(const AveTimeFile &file) {
@@ -153,10 +197,8 @@ Table merge_blocks(const AveTimeFile &file) {
   for (std::size_t b = 1; b < file.blocks.size(); ++b) {
     const Table &t = file.blocks[b].table;
     if (t.columns != out.columns)
-      throw ParseError(file.path, file.blocks[b].header_line,
-                       "this block's columns differ from those of the first block (line " +
-                           std::to_string(file.blocks.front().header_line) +
-                           "); keep one kind of output per file or split the file.");
+      detail::columns_differ(file.path, file.blocks[b].header_line,
+                             file.blocks.front().header_line);
     // A redefined fix writes the step the previous run ended with once more: drop the repeat.
     std::size_t skip = 0;
     const std::size_t nc = out.columns.size();
@@ -175,10 +217,7 @@ Table merge_blocks(const AveTimeFile &file) {
 
 Table select_row(const Table &t, std::size_t row, const std::string &path) {
   const std::size_t rc = t.find_name("Row");
-  if (rc == t.columns.size())
-    throw ParseError(path, 0,
-                     "--row applies to vector-mode files only; this file has no 'Row' "
-                     "column: drop --row.");
+  if (rc == t.columns.size()) detail::no_row_column(path);
   Table out;
   out.columns = t.columns;
   const std::size_t nc = t.columns.size();
@@ -188,10 +227,7 @@ Table select_row(const Table &t, std::size_t row, const std::string &path) {
                         t.values.begin() + static_cast<std::ptrdiff_t>((r + 1) * nc));
       out.lines.push_back(t.lines[r]);
     }
-  if (out.rows() == 0)
-    throw ParseError(path, 0,
-                     "no vector row number " + std::to_string(row) +
-                         " in the file; choose an existing --row.");
+  if (out.rows() == 0) detail::no_such_row(path, row);
   return out;
 }
 

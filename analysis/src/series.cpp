@@ -7,6 +7,42 @@
 
 namespace csd {
 
+namespace detail {
+
+void time_backwards(const std::string &path, std::size_t line, double t, double prev,
+                    std::size_t prev_line) {
+  throw ParseError(path, line,
+                   "time goes backwards (" + std::to_string(t) + " after " + std::to_string(prev) +
+                       " at line " + std::to_string(prev_line) +
+                       "); the file mixes runs that restart the clock: split it, or "
+                       "reset_timestep consistently.");
+}
+
+void count_decreases(const std::string &path, const std::string &column, std::size_t line,
+                     double count, std::size_t prev_line, double prev_count) {
+  throw ParseError(path, line,
+                   "the cumulative count (column " + column + ") decreases from " +
+                       std::to_string(prev_count) + " at line " + std::to_string(prev_line) +
+                       " to " + std::to_string(count) +
+                       "; discharged grains are never given back: the file mixes runs, the "
+                       "column is not a cumulative count (--count/--mass), or it is corrupt.");
+}
+
+void not_a_count(const std::string &path, std::size_t line, double grains, double t) {
+  throw ParseError(path, line,
+                   "the row gives " + std::to_string(grains) +
+                       " grains at t = " + std::to_string(t) +
+                       ", which is not a count of grains at a time; check --count/--mass, "
+                       "--time and --dt.");
+}
+
+void too_few_points(const std::string &path, std::size_t points, double t0) {
+  throw AnalysisError(path + ": only " + std::to_string(points) + " output rows at or after t0 = " +
+                      std::to_string(t0) + "; a fit needs at least 3. Check --t0, or run longer.");
+}
+
+} // namespace detail
+
 namespace {
 std::size_t time_column(const Table &t, const SeriesOptions &opt, const std::string &path,
                         bool &from_steps) {
@@ -29,44 +65,47 @@ std::size_t time_column(const Table &t, const SeriesOptions &opt, const std::str
 }
 } // namespace
 
+SeriesColumns series_columns(const Table &table, const SeriesOptions &opt,
+                             const std::string &path) {
+  SeriesColumns c;
+  bool from_steps = false;
+  c.time = time_column(table, opt, path, from_steps);
+  c.count = opt.mass.empty() ? table.find(opt.count, path) : table.find(opt.mass, path);
+  c.has_force = opt.force != "none";
+  c.force = c.has_force ? table.find(opt.force, path) : 0;
+  c.surface = opt.surface == "none" ? table.columns.size() : table.find_name(opt.surface);
+  c.has_surface = c.surface < table.columns.size();
+  c.scale_t = from_steps ? *opt.dt : 1.0;
+  c.per_grain = opt.mass.empty() ? 1.0 : 1.0 / opt.mass_per_grain;
+  return c;
+}
+
+void check_mass_per_grain(const SeriesOptions &opt) {
+  if (!(opt.mass_per_grain > 0))
+    throw InputError("--mass-per-grain must be positive (pi/6 = 0.5235987755982988 in reduced "
+                     "units).");
+}
+
 Series make_series(const Table &table, const SeriesOptions &opt, const std::string &path) {
   Series s;
   s.source = path;
   s.mass_per_grain = opt.mass_per_grain;
-  if (!(opt.mass_per_grain > 0))
-    throw InputError("--mass-per-grain must be positive (pi/6 = 0.5235987755982988 in reduced "
-                     "units).");
-  bool from_steps = false;
-  const std::size_t ct = time_column(table, opt, path, from_steps);
-  const std::size_t cc =
-      opt.mass.empty() ? table.find(opt.count, path) : table.find(opt.mass, path);
-  s.has_force = opt.force != "none";
-  const std::size_t cf = s.has_force ? table.find(opt.force, path) : 0;
-  const std::size_t ch =
-      opt.surface == "none" ? table.columns.size() : table.find_name(opt.surface);
-  const bool has_surface = ch < table.columns.size();
-  const double scale_t = from_steps ? *opt.dt : 1.0;
+  check_mass_per_grain(opt);
+  const SeriesColumns col = series_columns(table, opt, path);
+  const std::size_t ct = col.time, cc = col.count, cf = col.force, ch = col.surface;
+  s.has_force = col.has_force;
+  const bool has_surface = col.has_surface;
+  const double scale_t = col.scale_t;
   const double t0 = opt.t0 ? *opt.t0 : (table.rows() ? table.at(0, ct) * scale_t : 0.0);
   double prev = -INFINITY;
   std::size_t prev_row = 0;
   std::vector<double> raw_f, raw_c;
   for (std::size_t r = 0; r < table.rows(); ++r) {
     const double t = table.at(r, ct) * scale_t;
-    if (t < prev)
-      throw ParseError(path, table.lines[r],
-                       "time goes backwards (" + std::to_string(t) + " after " +
-                           std::to_string(prev) + " at line " +
-                           std::to_string(table.lines[prev_row]) +
-                           "); the file mixes runs that restart the clock: split it, or "
-                           "reset_timestep consistently.");
+    if (t < prev) detail::time_backwards(path, table.lines[r], t, prev, table.lines[prev_row]);
     if (r > 0 && table.at(r, cc) < table.at(prev_row, cc))
-      throw ParseError(path, table.lines[r],
-                       "the cumulative count (column " + table.columns[cc] + ") decreases from " +
-                           std::to_string(table.at(prev_row, cc)) + " at line " +
-                           std::to_string(table.lines[prev_row]) + " to " +
-                           std::to_string(table.at(r, cc)) +
-                           "; discharged grains are never given back: the file mixes runs, the "
-                           "column is not a cumulative count (--count/--mass), or it is corrupt.");
+      detail::count_decreases(path, table.columns[cc], table.lines[r], table.at(r, cc),
+                              table.lines[prev_row], table.at(prev_row, cc));
     if (t == prev) { // the same output step written twice at a run boundary
       check_repeat(table, prev_row, table, r, path);
       continue;
@@ -80,10 +119,7 @@ Series make_series(const Table &table, const SeriesOptions &opt, const std::stri
     if (has_surface) s.surface.push_back(table.at(r, ch));
     s.lines.push_back(table.lines[r]);
   }
-  if (s.t.size() < 3)
-    throw AnalysisError(path + ": only " + std::to_string(s.t.size()) +
-                        " output rows at or after t0 = " + std::to_string(t0) +
-                        "; a fit needs at least 3. Check --t0, or run longer.");
+  if (s.t.size() < 3) detail::too_few_points(path, s.t.size(), t0);
   if (opt.force_sign != 0) {
     s.force_sign = opt.force_sign > 0 ? 1 : -1;
   } else {
@@ -92,18 +128,14 @@ Series make_series(const Table &table, const SeriesOptions &opt, const std::stri
       mean += v;
     s.force_sign = mean < 0 ? -1 : 1;
   }
-  const double per_grain = opt.mass.empty() ? 1.0 : 1.0 / opt.mass_per_grain;
+  const double per_grain = col.per_grain;
   s.grains.resize(s.t.size());
   s.M.resize(s.t.size());
   s.F.resize(s.t.size());
   for (std::size_t i = 0; i < s.t.size(); ++i) {
     s.grains[i] = (raw_c[i] - raw_c[0]) * per_grain;
     if (!(s.grains[i] <= kMaxCount) || !std::isfinite(s.t[i]))
-      throw ParseError(path, s.lines[i],
-                       "the row gives " + std::to_string(s.grains[i]) +
-                           " grains at t = " + std::to_string(s.t[i]) +
-                           ", which is not a count of grains at a time; check --count/--mass, "
-                           "--time and --dt.");
+      detail::not_a_count(path, s.lines[i], s.grains[i], s.t[i]);
     s.M[i] = s.grains[i] * opt.mass_per_grain;
     s.F[i] = s.force_sign * (raw_f[i] - raw_f[0]);
   }

@@ -31,6 +31,10 @@ struct Series {
   // d); empty when the file has no such column (series written before in.silo measured it).
   std::vector<double> surface;
   double mass_per_grain = kGrainMass;
+  // Rows of the file in each point: 1 (every row a point), or for a long file read binned
+  // (csd/stream.h) the 2^k rows of each bin, whose means the points are (the last bin may hold
+  // fewer).
+  std::size_t rows_per_point = 1;
   int force_sign = -1; // s above
   bool has_force = true;
 };
@@ -52,5 +56,30 @@ struct SeriesOptions {
 // appended runs, drops the later row when it holds the same values: check_repeat), that the
 // count never decreases and stays a count (at most 2^53), and that there are points after t0.
 Series make_series(const Table &table, const SeriesOptions &opt, const std::string &path);
+
+// The columns make_series reads, found in a table's header (its columns; rows are not used),
+// with the ParseErrors of make_series for a missing one.
+struct SeriesColumns {
+  std::size_t time = 0, count = 0, force = 0, surface = 0; // 0-based column indices
+  bool has_force = true, has_surface = false;
+  double scale_t = 1;   // time unit per unit of the time column (--dt for TimeStep, else 1)
+  double per_grain = 1; // grains per unit of the count column (1 / mass per grain for --mass)
+};
+SeriesColumns series_columns(const Table &header, const SeriesOptions &opt,
+                             const std::string &path);
+
+// Throws InputError unless opt.mass_per_grain > 0.
+void check_mass_per_grain(const SeriesOptions &opt);
+
+// The errors of make_series, shared with the streaming reader (csd/stream.h).
+namespace detail {
+[[noreturn]] void time_backwards(const std::string &path, std::size_t line, double t, double prev,
+                                 std::size_t prev_line);
+[[noreturn]] void count_decreases(const std::string &path, const std::string &column,
+                                  std::size_t line, double count, std::size_t prev_line,
+                                  double prev_count);
+[[noreturn]] void not_a_count(const std::string &path, std::size_t line, double grains, double t);
+[[noreturn]] void too_few_points(const std::string &path, std::size_t points, double t0);
+} // namespace detail
 
 } // namespace csd
