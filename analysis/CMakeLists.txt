@@ -18,6 +18,7 @@ add_library(csd STATIC
   src/dump.cpp
   src/log.cpp
   src/series.cpp
+  src/stream.cpp
   src/fit.cpp
   src/window.cpp
   src/run.cpp

@@ -16,6 +16,7 @@
 #include "csd/profile.h"
 #include "csd/run.h"
 #include "csd/stability.h"
+#include "csd/stream.h"
 #include "csd/table.h"
 
 #include <CLI/CLI.hpp>
@@ -293,7 +294,17 @@ int cmd_run(InputArgs &a, bool as_json, bool as_csv, bool as_md, bool si,
   const std::vector<std::string> inputs =
       a.dump ? std::vector<std::string>{a.files.front()} : a.files;
   for (const auto &file : inputs) {
-    const Loaded in = load(a, file);
+    Loaded in;
+    if (a.dump) {
+      in = load(a, file);
+    } else { // streaming: memory independent of the file's length (csd/stream.h)
+      csd::SeriesOptions so = a.series;
+      so.dt = a.dt;
+      so.t0 = a.t0;
+      auto st = csd::read_series(file, so, a.row, {}, progress_for(file, a.quiet));
+      in.meta = scene_of(a, file, st.title);
+      in.series = std::move(st.series);
+    }
     const csd::Series &s = in.series;
     const csd::RunResult r = csd::analyse_run(s, a.window, in.meta);
     rows.push_back(csd::to_row(r));

@@ -102,6 +102,12 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
   r.window = w;
   r.mass_per_grain = s.mass_per_grain;
   r.has_force = s.has_force;
+  if (s.rows_per_point > 1)
+    r.window.diagnostic += std::string(r.window.diagnostic.empty() ? "" : "; ") +
+                           "a long file, read binned: each point is the mean of " +
+                           std::to_string(s.rows_per_point) +
+                           " rows, and n and tau_F count these points (docs/analysis.md, "
+                           "\"Large files\")";
   r.flow = fit_count(s.t, s.grains, w.begin, w.end);
   if (s.has_force) r.force = fit_line(s.t, s.F, w.begin, w.end);
   // Values near the double range overflow in the sums: a clear error, never inf or NaN results.

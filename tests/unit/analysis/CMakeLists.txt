@@ -13,7 +13,8 @@ add_executable(csd_tests
   test_bad_inputs.cpp
   test_replicas.cpp
   test_budget.cpp
-  test_csdmodel.cpp)
+  test_csdmodel.cpp
+  test_stream.cpp)
 target_link_libraries(csd_tests PRIVATE csd GTest::gtest GTest::gtest_main)
 target_compile_definitions(csd_tests PRIVATE
   CSD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
