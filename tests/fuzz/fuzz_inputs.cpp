@@ -10,6 +10,7 @@
 #include "csd/log.h"
 #include "csd/profile.h"
 #include "csd/run.h"
+#include "csd/stream.h"
 #include "csd/table.h"
 
 #include <sys/mman.h>
@@ -66,6 +67,20 @@ void avetime(const std::string &path) {
   const csd::RunMeta meta = csd::meta_from_title(f.blocks.front().title, {});
   const csd::Series s = csd::make_series(t, {}, path);
   require_finite(csd::analyse_run(s, {}, meta));
+  // `csd run` reads through read_series; forced to bin (max_rows = 0), its row-by-row checks
+  // and bins of one row must give the same series
+  csd::BinningOptions bin;
+  bin.max_rows = 0;
+  const std::size_t row = f.blocks.front().mode == csd::AveTimeMode::Vector ? 1 : 0;
+  csd::Series b;
+  try {
+    b = csd::read_series(path, {}, row, bin).series;
+  } catch (const std::exception &e) { // read exactly above, so no error is expected here
+    throw std::logic_error(std::string("the binned reader refused a series make_series read: ") +
+                           e.what());
+  }
+  if (b.t.size() <= bin.max_bins && (b.t != s.t || b.grains != s.grains || b.F != s.F))
+    throw std::logic_error("the binned reader's series differs from make_series'");
 }
 
 // `csd run --dump FILE --obstacle-type 3 --grain-type 1 --dt 0.001`.

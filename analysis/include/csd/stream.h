@@ -54,8 +54,10 @@ class SeriesBinner {
 
  private:
   struct Bin {
-    std::size_t n = 0, line = 0;               // rows, first row's source line
-    double t = 0, grains = 0, load = 0, h = 0; // sums over the rows
+    std::size_t n = 0, line = 0; // rows, first row's source line
+    // sums over the rows of: time (time unit), grains since t0, load difference (force unit),
+    // surface height (d)
+    double t = 0, grains = 0, load = 0, h = 0;
   };
   void push(const Bin &b);
   std::size_t max_bins_, per_bin_ = 1, rows_ = 0;
