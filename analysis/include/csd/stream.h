@@ -27,9 +27,10 @@ struct BinningOptions {
   // Longest series (rows of the file) read exactly, one point per row: 100 000 rows is 25 times
   // the longest series of the study (3923 rows) and 7 MB of table for 9 columns.
   std::size_t max_rows = 100000;
-  // Most points (bins) a longer series is reduced to; even, at least 16. 32768 bins of a
-  // 172-time-unit discharge are 0.005 time units wide, 1/1000 of the clog time.
-  std::size_t max_bins = 32768;
+  // Most points (bins) a longer series is reduced to; even, at least 16. A 172-time-unit
+  // discharge ends up in 8192-16384 bins 0.01-0.02 time units wide, 1/250 of the clog time or
+  // less; the analysis of 16384 points takes ~0.05 s.
+  std::size_t max_bins = 16384;
 };
 
 // Throws std::invalid_argument when the options cannot work (max_bins odd or below 16).

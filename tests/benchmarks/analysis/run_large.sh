@@ -1,7 +1,7 @@
 #!/bin/sh
 # End-to-end benchmark of `csd run` on long fix ave/time series (docs/analysis.md, "Large
 # files"): throughput (MB = 10^6 bytes per second of wall and of CPU time) and max RSS, from
-# /usr/bin/time -v, pinned to one core with taskset -c 0. Prints a Markdown table.
+# /usr/bin/time -v (KiB, printed in MiB), pinned to one core with taskset -c 0. Prints a Markdown table.
 # Usage: tests/benchmarks/analysis/run_large.sh [BUILD_DIR] [REAL_SERIES]
 #   BUILD_DIR   default ../build-analysis; needs csd and csd_gen_series built
 #   REAL_SERIES the series the long ones are modelled on (csd_gen_series: same title, columns
@@ -25,7 +25,7 @@ lscpu | grep -m1 'Model name' || true
 echo "load before: $(uptime)"
 echo "command: taskset -c 0 /usr/bin/time -v $csd run FILE --json -q -o FILE.json"
 echo
-echo "| rows | file (MB) | wall (s) | CPU (s) | MB/s (wall) | MB/s (CPU) | max RSS (MB) | Q | dF/dt |"
+echo "| rows | file (MB) | wall (s) | CPU (s) | MB/s (wall) | MB/s (CPU) | max RSS (MiB) | Q | dF/dt |"
 echo "|------|-----------|----------|---------|-------------|------------|--------------|---|-------|"
 for rows in $rows_list; do
   f="$dir/csd_large_$rows.txt"

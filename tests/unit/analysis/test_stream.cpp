@@ -179,15 +179,15 @@ TEST(Stream, BinCountStaysBounded) {
   EXPECT_TRUE(r.binned);
   EXPECT_EQ(r.rows, 250000u);
   EXPECT_LE(r.series.t.size(), csd::BinningOptions{}.max_bins);
-  EXPECT_EQ(r.series.rows_per_point, 8u);
+  EXPECT_EQ(r.series.rows_per_point, 16u); // 250 000 / 16 <= 16384 bins
 }
 
 // A long synthetic discharge analysed binned gives the Q and dF/dt of the exact analysis.
 // Tolerance: a tenth of their own standard errors. Binning replaces the rows of a bin by their
 // mean (the OLS slope over bin means differs from the slope over the rows only through the rows'
-// spread inside bins, 1/25000 of the window here) and moves each end of the window by less than
-// a bin; both change the slopes by far less than their statistical error, whereas a bias of the
-// binned estimate (a wrong time per bin, a lost bin) shows as several tenths.
+// spread inside bins, 1/12500 of the series here) and moves each end of the window by less than
+// a bin; both change the slopes by far less than their statistical error (seen: 0.0003 and
+// 0.014 of it), and a tenth of it is a difference no use of Q or dF/dt can see.
 TEST(Stream, LongSeriesBinnedMatchesExact) {
   TempFile tf(discharge_file(200000, 1e-3, 5));
   csd::BinningOptions exact_bins;
