@@ -3,6 +3,7 @@
 
 #include "csd/avetime.h"
 #include "csd/dump.h"
+#include "csd/stream.h"
 
 #include <fmt/format.h>
 
@@ -82,6 +83,15 @@ Loaded load(const InputOptions &a, const std::string &file) {
   l.table = read_table(a, file, title);
   l.meta = scene_of(a, file, title);
   l.series = csd::make_series(l.table, so, file);
+  return l;
+}
+
+Loaded load_series(const InputOptions &a, const std::string &file) {
+  if (a.dump) return load(a, file);
+  auto st = csd::read_series(file, a.series, a.row, {}, progress_for(file, a.quiet));
+  Loaded l;
+  l.meta = scene_of(a, file, st.title);
+  l.series = std::move(st.series);
   return l;
 }
 

@@ -19,6 +19,9 @@ struct Loaded {
   csd::RunMeta meta;
 };
 Loaded load(const InputOptions &a, const std::string &file);
+// The same without the table: an ave/time file is streamed (csd/stream.h: rows beyond a
+// threshold reduced into bounded time bins), so memory does not grow with its length.
+Loaded load_series(const InputOptions &a, const std::string &file);
 
 // Time per step: --dt, else from an ave/time file's TimeStep and time columns (nullopt if
 // neither tells it).

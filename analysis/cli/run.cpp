@@ -66,7 +66,7 @@ int cmd_run(const RunOptions &opt) {
   const std::vector<std::string> inputs =
       a.dump ? std::vector<std::string>{a.files.front()} : a.files;
   for (const auto &file : inputs) {
-    const Loaded in = load(a, file);
+    const Loaded in = load_series(a, file);
     const csd::RunResult r = csd::analyse_run(in.series, a.window, in.meta);
     rows.push_back(csd::to_row(r));
     if (!opt.plot.dir.empty()) {
