@@ -4,9 +4,9 @@ ranks loses nothing and counts what an uninterrupted run counts.
 
 One scene (bar8, W = 6, L = 3.2, 200 soft grains in a 20 d wide silo, discharge to t = 6). The chunk length
 (tchunk: where the restart files fall), the chunk to stop after, the ranks P of the first part
-and Q != P of the resumed part are drawn at random (SILO_TEST_SEED=N repeats a draw; the seed is
-printed). R1: in.silo on P ranks, uninterrupted. R2: the same on P ranks with tstop (it leaves
-after that chunk), then `mpirun -np Q lmp_silo -var resume scene.restart.STEP`.
+and Q != P of the resumed part (1-4, at most the machine's cores) are drawn at random
+(SILO_TEST_SEED=N repeats a draw; the seed is printed). R1: in.silo on P ranks, uninterrupted.
+R2: the same on P ranks with tstop (it leaves after that chunk), then `mpirun -np Q lmp_silo -var resume scene.restart.STEP`.
 Checks: R2 stopped at the drawn step and resumed from it on Q ranks; its series up to the
 restart is R1's byte for byte, and after it the grains counted are R1's at every row (forces
 are summed in another order on Q ranks: round-off only, see below); nothing lost: in both runs
@@ -32,8 +32,9 @@ NGRAINS, TMAX, YEXIT = 200, 6.0, 0.0
 SCENE = ["-var", "shape", "bar8", "-var", "W", "6", "-var", "L", "3.2", "-var", "seed", "5",
          "-var", "box_w", "20", "-var", "dy_delete", "10", "-var", "ngrains", str(NGRAINS),
          "-var", "tmax", f"{TMAX:g}", "-var", "out", "scene"]
+# yield_when_idle: a rank waiting for a message gives its core to the other tests running beside
 MPI_ENV = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-           "OMPI_MCA_plm_rsh_agent": "/bin/false"}
+           "OMPI_MCA_plm_rsh_agent": "/bin/false", "OMPI_MCA_mpi_yield_when_idle": "1"}
 
 
 def lmp_cmd(lmp, mpirun, ranks, args):
@@ -70,8 +71,11 @@ def main():
     tchunk = rng.choice([0.3, 0.4, 0.5, 0.7, 0.9])
     nchunks = int(TMAX / tchunk + 1e-9)
     stop = rng.randint(1, nchunks - 1)  # leave after this chunk: a restart inside the discharge
-    p = rng.choice([1, 2, 3, 4])
-    q = rng.choice([n for n in (1, 2, 3, 4) if n != p])
+    # at most one rank per core (and at least 2 to choose from): oversubscribed ranks busy-wait on
+    # each other, and a 3-rank run on 2 loaded cores took longer than the 600 s limit
+    ranks = list(range(1, max(2, min(4, os.cpu_count() or 1)) + 1))
+    p = rng.choice(ranks)
+    q = rng.choice([n for n in ranks if n != p])
     c = Checks("test_resume_ranks")
     root = workdir("silo-ranks-")
     c.cleanup.append(root)
