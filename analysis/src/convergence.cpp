@@ -41,7 +41,10 @@ double wall_per_time(const LogFile &log, double dt, std::optional<std::size_t> r
                      " finished runs; --log-run must be below that.");
   const LogRun &r = log.runs[i];
   if (r.steps <= 0) throw InputError(log.path + ": the chosen run has no steps.");
-  return r.loop_seconds / (static_cast<double>(r.steps) * dt);
+  const double rate = r.loop_seconds / (static_cast<double>(r.steps) * dt);
+  if (!std::isfinite(rate))
+    throw InputError(log.path + ": the loop time over steps times dt overflows; check --dt.");
+  return rate;
 }
 
 } // namespace csd

@@ -2,6 +2,7 @@
 
 #include "csd/errors.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -49,6 +50,11 @@ LogFile read_log(const std::string &path) {
                       "Loop time of %lf on %d procs for %ld steps with %ld", &secs, &procs, &steps,
                       &atoms) != 4)
         throw ParseError(path, in.line_number(), "the 'Loop time' line is malformed.");
+      // sscanf accepts "inf", "nan" and values that overflow: none is a time LAMMPS prints
+      if (!std::isfinite(secs) || secs < 0 || procs < 1 || steps < 0 || atoms < 0)
+        throw ParseError(path, in.line_number(),
+                         "the 'Loop time' line has a time that is not a finite non-negative "
+                         "number of seconds, or a negative count; the log is corrupt.");
       cur.loop_seconds = secs;
       cur.procs = procs;
       cur.steps = steps;

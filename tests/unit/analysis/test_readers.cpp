@@ -1,6 +1,7 @@
 // Readers on files written by real LAMMPS runs (data/in.silo_small made them) and on every kind
 // of malformed input.
 #include "csd/avetime.h"
+#include "csd/convergence.h"
 #include "csd/dump.h"
 #include "csd/log.h"
 #include "csd/series.h"
@@ -310,4 +311,22 @@ TEST(Log, TruncatedThermoRow) {
   TempFile tf("Per MPI rank memory allocation (min/avg/max) = 1 | 1 | 1 Mbytes\nStep Temp Press\n0 "
               "1.0 2.0\n10 1.1\nLoop time of 1 on 1 procs for 10 steps with 5 atoms\n");
   expect_error<csd::ParseError>([&] { csd::read_log(tf.path()); }, {":4:", "2 numbers"});
+}
+
+// The fuzzer's find (CI, session 7): sscanf reads "inf", "nan" and overflowing times.
+TEST(Log, NonFiniteLoopTime) {
+  for (const char *secs : {"inf", "nan", "1e999", "-1"}) {
+    TempFile tf(std::string("Per MPI rank memory allocation (min/avg/max) = 1 | 1 | 1 Mbytes\n"
+                            "Step Temp\n0 1.0\nLoop time of ") +
+                secs + " on 1 procs for 10 steps with 5 atoms\n");
+    expect_error<csd::ParseError>([&] { csd::read_log(tf.path()); }, {":4:", "not a finite"});
+  }
+}
+
+TEST(Log, WallPerTimeOverflow) {
+  TempFile tf("Per MPI rank memory allocation (min/avg/max) = 1 | 1 | 1 Mbytes\nStep Temp\n0 1.0\n"
+              "Loop time of 1e300 on 1 procs for 1 steps with 5 atoms\n");
+  const csd::LogFile log = csd::read_log(tf.path());
+  EXPECT_DOUBLE_EQ(csd::wall_per_time(log, 1.0), 1e300);
+  expect_error<csd::InputError>([&] { csd::wall_per_time(log, 1e-10); }, {"overflows"});
 }
