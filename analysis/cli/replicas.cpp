@@ -59,6 +59,11 @@ int cmd_replicas(const ReplicaOptions &opt) {
                       s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
                       s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.pull_sd,
                       s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err);
+  const csd::PooledPulls p = csd::pooled_pulls(sets);
+  os << fmt::format("\nPooled over the {} scenes ({} runs): pull sd {:.2f} +- {:.2f} for C_SD, "
+                    "{:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the errors are "
+                    "right).\n",
+                    p.sets, p.runs, p.csd, p.csd_err, p.Q, p.Q_err, p.dFdt, p.dFdt_err);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include "csd/errors.h"
 #include "csd/gsl_guard.h"
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fft_halfcomplex.h>
 #include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_fit.h>
@@ -128,55 +129,90 @@ Ols ols(const std::vector<double> &t, const std::vector<double> &y, std::size_t 
   return o;
 }
 
-// Sets tau_int, window, reliable and slope_err from v, the estimated variance of sum_j z_j over
-// `summed` lags of nz terms: v is divided by the first-order bias of `fitted` absorbed
-// parameters, and the error is never below the OLS one.
-void set_error(LineFit &f, const AutocorrTime &at, double v, std::size_t summed, std::size_t nz,
-               int fitted) {
-  f.tau_int = at.tau;
-  f.window = at.window;
-  const double nd = static_cast<double>(nz);
-  auto bias = [&](std::size_t lags) {
-    return 1.0 - fitted * (2.0 * static_cast<double>(lags) + 1.0) / nd;
-  };
-  f.reliable = nd >= kMinCorrelationTimes * at.tau && bias(at.window) > 0.5;
-  v /= std::max(bias(summed), 0.5);
+// Phi(1): +-1 standard deviation of a normal variable holds 68.3 %.
+constexpr double kOneSigmaQuantile = 0.8413447460685429;
+
+// The lag window shared by both estimators: Sokal's rule on |rho| (1 + 2 sum |rho(k)| in place
+// of tau), which does not stop at the first negative lobe of an oscillating or anticorrelated
+// noise, times four, with Bartlett weights (see bartlett_sum). tau keeps Sokal's rule on rho.
+struct LagWindow {
+  AutocorrTime at;        // tau from rho, window from |rho|
+  std::size_t summed = 0; // lags summed: four windows, at most n - 1
+};
+
+LagWindow lag_window(const std::vector<double> &eps, std::size_t nlags) {
+  const auto rho = autocorrelation(eps);
+  LagWindow lw;
+  lw.at = integrated_autocorr_time(rho);
+  std::vector<double> mag(rho.size());
+  std::transform(rho.begin(), rho.end(), mag.begin(), [](double r) { return std::fabs(r); });
+  lw.at.window = integrated_autocorr_time(mag).window;
+  lw.summed = std::min(4 * lw.at.window, nlags - 1);
+  return lw;
+}
+
+// sum over |k| <= m of K(k) c(|k|), Bartlett's kernel K(k) = 1 - |k|/(m+1): >= 0 for any series,
+// where a truncated sum of a small difference of large terms swings below zero (seen: a
+// 30-time-unit silo window gave -0.04 at lag 15 between +0.10 and +0.13 at lags 10 and 17).
+double bartlett_sum(const std::vector<double> &c, std::size_t m) {
+  double v = c[0];
+  for (std::size_t k = 1; k <= m; ++k)
+    v += 2 * (1.0 - static_cast<double>(k) / static_cast<double>(m + 1)) * c[k];
+  return v;
+}
+
+// Sets tau_int, window and slope_err from v, the estimated variance of sum_j z_j, divided by
+// its first-order bias `bias` (the share of the noise's power that the fitted parameters leave
+// in the residuals' lag sums); reliable needs kMinCorrelationTimes correlation times and a bias
+// `window_bias` at one window above 1/2. The error is never below the OLS one.
+void set_error(LineFit &f, const LagWindow &lw, double v, std::size_t nz, double bias,
+               double window_bias) {
+  f.tau_int = lw.at.tau;
+  f.window = lw.at.window;
+  f.reliable = static_cast<double>(nz) >= kMinCorrelationTimes * lw.at.tau && window_bias > 0.5;
+  v /= std::max(bias, 0.5);
   f.slope_err = std::max(std::sqrt(std::max(v, 0.0)), f.slope_err_ols);
 }
 
-// The variance of sum_j z_j for a stationary noise whose autocorrelation is that of eps (a
-// line's residuals): the lag covariances of z summed up to Sokal's window.
-void truncated_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps,
-                     int fitted) {
-  const AutocorrTime at = integrated_autocorr_time(autocorrelation(eps));
-  const auto cz = lag_sums(z);
-  double v = cz[0];
-  for (std::size_t k = 1; k <= at.window && k < cz.size(); ++k)
-    v += 2 * cz[k];
-  set_error(f, at, v, at.window, z.size(), fitted);
+// The slope error of a line through a stationary noise (fit_line): z_i = w_i e_i summed as
+// above. The load's noise holds a slow part that a fitted line absorbs from its residuals more
+// than the usual 1 - 2(2M+1)/N says, so the bias is the exact first-order one of this kernel:
+// 1 - B / sum w^2 with B = sum_ij K(i-j) w_i w_j H_ij, H = 1/n + dx_i dx_j / Sxx the hat matrix
+// (about 1 - 2.8(2M+1)/N for evenly spaced times). And the estimate is itself noisy (relative
+// variance 4M/(3N) for Bartlett), so the error is widened by Student's t with Satterthwaite's
+// nu = 3N/(2M) degrees of freedom: +-slope_err is a 68.3 % interval. On the synthetic
+// discharges of test_coverage.cpp this covers 65 % where Sokal's window on rho with the usual
+// bias covered 61 % (docs/analysis.md).
+void line_error(LineFit &f, const Ols &o) {
+  const std::size_t n = o.f.n;
+  std::vector<double> z(n), w2(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    z[i] = o.w[i] * o.e[i];
+    w2[i] = o.w[i] * o.w[i];
+  }
+  const LagWindow lw = lag_window(o.e, n);
+  const std::size_t m = lw.summed;
+  const auto cw = lag_sums(o.w), cw2 = lag_sums(w2);
+  const double absorbed =
+      bartlett_sum(cw, m) / static_cast<double>(n) + o.sxx * bartlett_sum(cw2, m);
+  const double bias = 1.0 - absorbed / cw[0];
+  set_error(f, lw, bartlett_sum(lag_sums(z), m), n, bias, bias);
+  const double nu =
+      3.0 * static_cast<double>(n) / (2.0 * static_cast<double>(std::max<std::size_t>(m, 1)));
+  f.slope_err *= gsl_cdf_tdist_Pinv(kOneSigmaQuantile, nu);
 }
 
-// The same for eps the increments of a count, which are anticorrelated (sub-Poisson outflow):
-// that drives tau below 1 and Sokal's window to a lag or two, before the correlation has died
-// out, so the window follows the range of |rho| instead (1 + 2 sum |rho(k)| in place of tau).
-// The sum is then a small difference of large terms, and a truncated one swings below zero
-// (seen: a 30-time-unit silo window gave -0.04 at lag 15 between +0.10 and +0.13 at lags 10 and
-// 17). Bartlett weights keep it >= 0 and smooth; over four windows they still count the
-// anticorrelation nearly in full (over one window the errors were 1.2-1.4x too large: 83 %
-// coverage for the sub-Poisson test, 68 % over four).
-void bartlett_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps,
-                    int fitted) {
-  const auto rho = autocorrelation(eps);
-  AutocorrTime at = integrated_autocorr_time(rho);
-  std::vector<double> mag(rho.size());
-  std::transform(rho.begin(), rho.end(), mag.begin(), [](double r) { return std::fabs(r); });
-  at.window = integrated_autocorr_time(mag).window;
-  const auto cz = lag_sums(z);
-  const std::size_t summed = std::min(4 * at.window, cz.size() - 1);
-  double v = cz[0];
-  for (std::size_t k = 1; k <= summed; ++k)
-    v += 2 * (1.0 - static_cast<double>(k) / static_cast<double>(summed + 1)) * cz[k];
-  set_error(f, at, v, summed, z.size(), fitted);
+// The same for eps the increments of a count (fit_count), which are anticorrelated
+// (sub-Poisson outflow): over four windows the Bartlett weights still count the anticorrelation
+// nearly in full (over one window the errors were 1.2-1.4x too large: 83 % coverage for the
+// sub-Poisson test, 68 % over four). One fitted parameter: bias 1 - (2M+1)/N.
+void count_error(LineFit &f, const std::vector<double> &z, const std::vector<double> &eps) {
+  const LagWindow lw = lag_window(eps, z.size());
+  auto bias = [&](std::size_t lags) {
+    return 1.0 - (2.0 * static_cast<double>(lags) + 1.0) / static_cast<double>(z.size());
+  };
+  set_error(f, lw, bartlett_sum(lag_sums(z), lw.summed), z.size(), bias(lw.summed),
+            bias(lw.at.window));
 }
 
 } // namespace
@@ -188,10 +224,7 @@ LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std
     o.f.slope_err = 0;
     return o.f;
   }
-  std::vector<double> z(o.f.n);
-  for (std::size_t i = 0; i < o.f.n; ++i)
-    z[i] = o.w[i] * o.e[i];
-  truncated_error(o.f, z, o.e, 2);
+  line_error(o.f, o);
   return o.f;
 }
 
@@ -208,7 +241,7 @@ LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, st
     eps[j - 1] = (y[begin + j] - y[begin + j - 1]) - o.f.slope * (t[begin + j] - t[begin + j - 1]);
     z[j - 1] = tail * eps[j - 1];
   }
-  bartlett_error(o.f, z, eps, 1);
+  count_error(o.f, z, eps);
   return o.f;
 }
 

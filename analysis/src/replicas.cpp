@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 namespace csd {
 
@@ -87,6 +88,25 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
     out.push_back(std::move(set));
   }
   return out;
+}
+
+PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets) {
+  if (sets.empty()) throw std::invalid_argument("Pooled pulls need at least one replica set.");
+  PooledPulls p;
+  p.sets = sets.size();
+  for (const auto &s : sets) {
+    const double n = static_cast<double>(s.csd.n);
+    p.runs += s.csd.n;
+    p.Q += n * s.Q.pull_sd * s.Q.pull_sd;
+    p.dFdt += n * s.dFdt.pull_sd * s.dFdt.pull_sd;
+    p.csd += n * s.csd.pull_sd * s.csd.pull_sd;
+  }
+  const double n = static_cast<double>(p.runs);
+  for (auto [v, e] : {std::pair{&p.Q, &p.Q_err}, {&p.dFdt, &p.dFdt_err}, {&p.csd, &p.csd_err}}) {
+    *v = std::sqrt(*v / n);
+    *e = *v / std::sqrt(2 * n);
+  }
+  return p;
 }
 
 } // namespace csd

@@ -4,14 +4,19 @@
 // Why this estimator: the OLS slope is b = sum_i w_i y_i with w_i = (t_i - tbar)/Sxx, so its
 // variance is sum_ij w_i w_j Cov(e_i, e_j). We estimate that sum directly from the residuals
 // (a heteroscedasticity-and-autocorrelation-consistent, "HAC", estimator): the lag-k
-// autocovariances of z_i = (t_i - tbar) e_i summed up to a window M chosen by Sokal's
-// self-consistent rule (M >= 5 tau_int of the residuals). It is the slope's analogue of block
-// averaging (which sums the same covariances within blocks) but needs no block length by hand
-// and wastes no data at block edges. Residuals come from a fit that absorbed two parameters, so
-// each summed lag covariance is biased low; dividing by (1 - 2(2M+1)/N) removes that bias to
-// first order. The reported error is never below the naive OLS error. Tested: for AR(1) noise
-// with phi = 0.9 ... 0.99 its 1-sigma interval covers the true slope in ~68 % of the seeds
-// (tests/unit/analysis/test_fit.cpp), while the naive error covers 5-20 %.
+// autocovariances of z_i = (t_i - tbar) e_i, summed with Bartlett weights up to four windows M
+// of Sokal's self-consistent rule applied to |rho| of the residuals (a window from rho itself
+// stops at the first negative lobe of the load's oscillation and misses its slow part). It is
+// the slope's analogue of block averaging but needs no block length by hand and wastes no data
+// at block edges. Residuals come from a fit that absorbed two parameters, so the lag sums are
+// biased low; they are divided by the kernel's exact first-order factor 1 - B/sum w^2 (B the
+// kernel-weighted sum of w_i w_j H_ij, H the hat matrix), and the error is widened by Student's
+// t with nu = 3N/(2M) for the estimate's own noise, so that +-slope_err holds 68.3 %. The
+// reported error is never below the naive OLS error. Tested: for AR(1) noise with phi = 0.9 ...
+// 0.99 its 1-sigma interval covers the true slope in ~68 % of the seeds
+// (tests/unit/analysis/test_fit.cpp), the naive error in 5-20 %; and on synthetic discharges
+// with the real load's noise (test_coverage.cpp) in 66 %, where Sokal's window on rho with the
+// usual bias covered 61 %.
 #pragma once
 
 #include <cstddef>
@@ -23,7 +28,7 @@ struct LineFit {
   std::size_t n = 0;
   double intercept = 0;     // a, unit of y
   double slope = 0;         // b, unit of y per unit of t
-  double slope_err = 0;     // autocorrelation-corrected standard error of b (see above)
+  double slope_err = 0;     // autocorrelation-corrected 1-sigma error of b (see above)
   double slope_err_ols = 0; // naive OLS standard error of b (assumes independent residuals)
   double intercept_err_ols = 0;
   double r = 0;            // Pearson correlation coefficient of (t, y), as in the paper

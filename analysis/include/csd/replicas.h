@@ -56,4 +56,14 @@ struct ReplicaSet {
 std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g = 1.0,
                                      const FitSelection &sel = {}, std::size_t min_runs = 3);
 
+// The pulls of all sets together: sqrt of the mean pull^2 over every replica of every set (each
+// set's pull_sd^2 weighted by its n), with the error pooled / sqrt(2 sum n). One number per
+// quantity that says whether the errors are right across the scenes (1 when they are).
+struct PooledPulls {
+  std::size_t sets = 0, runs = 0;
+  double Q = 0, Q_err = 0, dFdt = 0, dFdt_err = 0, csd = 0, csd_err = 0; // dimensionless
+};
+// Throws std::invalid_argument for no sets.
+PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets);
+
 } // namespace csd

@@ -115,19 +115,12 @@ TEST(Coverage, LoadSlopeShortCorrelatedNoise) {
 
 // dF/dt with the real series' noise: a fast part, a damped oscillation of period 2 time units
 // and a slow part (sd 10, correlation time 5 time units: 2 % of the variance, but 37 % of the
-// long-run variance that sets the slope's error). OPEN (issue 14): measured 2026-12-16 the
-// errors cover in only 606 (automatic) and 571 (hand window) of the 1000 series, while Q covers
-// in 683 and 680: the window is not the cause, the slope error is 16-22 % too small (on 400
-// other seeds: mean error 0.121 and 0.122 against a scatter of the slopes of 0.144 and 0.156).
-// Sokal's window stops at the end of the oscillation's first negative lobe (~14 samples, 1.4
-// time units) and so misses the slow part's correlation (applied to the true noise instead of
-// the residuals it still covers only 57 %). On the residuals longer HAC windows (truncated at
-// N/10, Bartlett to N/5) reach only 58-63 %: the fitted line takes more of the slow part's power
-// out of the residuals than the first-order correction 1 / (1 - 2(2M+1)/N) restores (the exact
-// first-order factor for the slope weights is ~1 - 2.8(2M+1)/N; with it a 120-lag sum is
-// unbiased but so noisy, relative sd 0.4, that it covers 59-61 %). Enable with
-// --gtest_also_run_disabled_tests once fit_line's error is fixed.
-TEST(Coverage, DISABLED_LoadSlopeRealisticNoise) {
+// long-run variance that sets the slope's error). The case that decided fit_line's estimator:
+// Sokal's window on rho stops at the oscillation's first negative lobe (~14 samples) and missed
+// the slow part (606 and 571 of 1000 covered, automatic and hand window); fit_line now sums over
+// four of Sokal's windows on |rho| with Bartlett weights, the kernel's exact first-order bias and
+// a Student-t factor (measured 2026-12-16: 664 and 653).
+TEST(Coverage, LoadSlopeRealisticNoise) {
   const auto &[a, h] = realistic();
   report("dF/dt, realistic noise", a, h);
   EXPECT_NEAR(a.f(), kTarget, kTolerance) << "automatic window: " << a.f();

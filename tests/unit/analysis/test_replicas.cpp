@@ -86,3 +86,22 @@ TEST(Replicas, RunCsdAndGrouping) {
   EXPECT_DOUBLE_EQ(sets[0].csd.mean, (2 + 2.2 + 1.8) / 3 / q);
   EXPECT_EQ(csd::replica_sets(runs, 1.0, {}, 2).size(), 2u);
 }
+
+// Pooled pulls weight each set's pull_sd^2 by its runs: a set of 3 runs with pull_sd 1 (the
+// exact case above) and one of 4 runs with pull_sd p give sqrt((3 * 1 + 4 p^2) / 7).
+TEST(Replicas, PooledPulls) {
+  csd::ReplicaSet a, b;
+  a.Q = a.dFdt = a.csd = csd::spread({1, 2, 3}, {1, 1, 1});
+  b.Q = b.dFdt = b.csd = csd::spread({1, 2, 3, 4}, {0.5, 0.5, 0.5, 0.5});
+  b.Q = csd::spread({1, 2, 3, 4}, {5, 5, 5, 5});
+  const double pb = b.csd.pull_sd, pq = b.Q.pull_sd;
+  const auto p = csd::pooled_pulls({a, b});
+  EXPECT_EQ(p.sets, 2u);
+  EXPECT_EQ(p.runs, 7u);
+  EXPECT_DOUBLE_EQ(p.csd, std::sqrt((3 + 4 * pb * pb) / 7));
+  EXPECT_DOUBLE_EQ(p.dFdt, p.csd);
+  EXPECT_DOUBLE_EQ(p.Q, std::sqrt((3 + 4 * pq * pq) / 7));
+  EXPECT_DOUBLE_EQ(p.csd_err, p.csd / std::sqrt(14.0));
+  EXPECT_GT(pb, 1.5); // errors too small: the pooled pull is above 1
+  expect_error<std::invalid_argument>([] { csd::pooled_pulls({}); }, {"at least one"});
+}
