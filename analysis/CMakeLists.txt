@@ -12,6 +12,13 @@ target_include_directories(csd_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(csd_contact PUBLIC GSL::gsl)
 silo_warnings(csd_contact)
 
+# The scene's shapes (inputs/shapes.tsv) built into the library: csd needs no file at run time,
+# and editing the file reconfigures and rebuilds.
+set(SILO_SHAPES_FILE ${PROJECT_SOURCE_DIR}/inputs/shapes.tsv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_SHAPES_FILE})
+file(READ ${SILO_SHAPES_FILE} SILO_SHAPES_TSV)
+configure_file(src/shapes_data.cpp.in shapes_data.cpp @ONLY)
+
 add_library(csd STATIC
   src/lines.cpp
   src/avetime.cpp
@@ -22,6 +29,8 @@ add_library(csd STATIC
   src/fit.cpp
   src/window.cpp
   src/run.cpp
+  src/shapes.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/shapes_data.cpp
   src/csdfit.cpp
   src/table.cpp
   src/plot.cpp
@@ -52,7 +61,8 @@ add_executable(csd_cli
   cli/profile.cpp
   cli/exit.cpp
   cli/avalanches.cpp
-  cli/replicas.cpp)
+  cli/replicas.cpp
+  cli/shapes.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
 target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
 silo_warnings(csd_cli)

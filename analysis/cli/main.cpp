@@ -9,6 +9,7 @@
 #include "profile.h"
 #include "replicas.h"
 #include "run.h"
+#include "shapes.h"
 #include "stability.h"
 #include "table.h"
 
@@ -45,26 +46,27 @@ int main(int argc, char **argv) {
                "  csd fit run*.csv --markdown     csd plot run*.csv --out figs\n"
                "See docs/analysis.md."};
   app.require_subcommand(1);
-  // registered in this order (a braced list is evaluated left to right): the order of --help
-  const std::vector<Command> commands = {add(app, csdcli::add_run, csdcli::cmd_run),
-                                         add(app, csdcli::add_fit, csdcli::cmd_fit),
-                                         add(app, csdcli::add_table, csdcli::cmd_table),
-                                         add(app, csdcli::add_plot, csdcli::cmd_plot),
-                                         add(app, csdcli::add_beverloo, csdcli::cmd_beverloo),
-                                         add(app, csdcli::add_convergence, csdcli::cmd_convergence),
-                                         add(app, csdcli::add_stability, csdcli::cmd_stability),
-                                         add(app, csdcli::add_profile, csdcli::cmd_profile),
-                                         add(app, csdcli::add_exit, csdcli::cmd_exit),
-                                         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
-                                         add(app, csdcli::add_replicas, csdcli::cmd_replicas)};
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError &e) {
-    // --help is not an error; every bad argument exits with 2, as the library's InputError
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
+  try { // registering reads the shapes (--shape's help), which a bad $SILO_SHAPES fails
+    // registered in this order (a braced list is evaluated left to right): the order of --help
+    const std::vector<Command> commands = {
+        add(app, csdcli::add_run, csdcli::cmd_run),
+        add(app, csdcli::add_fit, csdcli::cmd_fit),
+        add(app, csdcli::add_table, csdcli::cmd_table),
+        add(app, csdcli::add_plot, csdcli::cmd_plot),
+        add(app, csdcli::add_beverloo, csdcli::cmd_beverloo),
+        add(app, csdcli::add_convergence, csdcli::cmd_convergence),
+        add(app, csdcli::add_stability, csdcli::cmd_stability),
+        add(app, csdcli::add_profile, csdcli::cmd_profile),
+        add(app, csdcli::add_exit, csdcli::cmd_exit),
+        add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
+        add(app, csdcli::add_replicas, csdcli::cmd_replicas),
+        add(app, csdcli::add_shapes, csdcli::cmd_shapes)};
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError &e) {
+      // --help is not an error; every bad argument exits with 2, as the library's InputError
+      return app.exit(e) == 0 ? 0 : 2;
+    }
     for (const auto &[sub, body] : commands)
       if (*sub) return body();
   } catch (const csd::InputError &e) {

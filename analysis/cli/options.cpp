@@ -3,6 +3,7 @@
 
 #include "csd/avetime.h"
 #include "csd/errors.h"
+#include "csd/shapes.h"
 
 #include <fmt/format.h>
 
@@ -168,9 +169,10 @@ void add_input_options(CLI::App *app, InputOptions &a) {
       },
       "");
   a.shape_opt = app->add_option("--shape", a.meta.shape,
-                                "obstacle: circle, triangle, itriangle, bar6, bar8, bar10, "
-                                "ellipse1, ellipse2, none (default: the series' title, as "
-                                "in.silo writes it, else unknown: left out of fits)")
+                                "obstacle: " + csd::shape_names(csd::shapes()) +
+                                    " (default: the series' title, as in.silo writes it, else "
+                                    "unknown: left out of fits; the shapes of $SILO_SHAPES if "
+                                    "set, else of inputs/shapes.tsv)")
                     ->check(known_shape);
   a.W_opt = app->add_option("--W", a.meta.W, "exit width (d; default: the title's, else 0)")
                 ->check(kPositive);

@@ -1,8 +1,8 @@
 #include "csd/run.h"
 
 #include "csd/errors.h"
+#include "csd/shapes.h"
 
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -10,15 +10,9 @@
 namespace csd {
 
 void check_shape(const std::string &shape) {
-  // the paper's shapes, none, and those the scenes add beyond the paper
-  static const std::array<const char *, 14> names = {
-      "circle",   "triangle", "itriangle", "bar6",  "bar8",   "bar10",   "ellipse1",
-      "ellipse2", "none",     "bar4",      "bar12", "square", "diamond", kUnknownShape};
-  for (const char *n : names)
-    if (shape == n) return;
-  throw InputError("Unknown shape " + quote_text(shape) +
-                   "; use one of circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, "
-                   "ellipse2, none (the paper's) or bar4, bar12, square, diamond.");
+  const ShapeTable &t = shapes();
+  if (shape == kUnknownShape || t.find(shape)) return;
+  throw InputError("Unknown shape " + quote_text(shape) + "; use one of " + shape_names(t) + ".");
 }
 
 std::optional<double> bar_width(const std::string &shape) {

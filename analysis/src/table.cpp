@@ -42,23 +42,15 @@ std::string Units::force_rate_unit() const {
 
 namespace {
 
-// Paper Table I (Katsuragi, Anki Reddy, Endo): experiment and simulation C_SD; NAN = not given.
-struct PaperRow {
-  const char *shape, *label;
-  double experiment, experiment_err, simulation, simulation_err; // C_SD and its standard error
-};
-// The paper's Table I, with the errors its text gives (Results: "By the least square fitting"
-// and "The values of C_SD from the simulation study were found to be").
-constexpr PaperRow kPaper[] = {
-    {"circle", "Circle", 0.353, 0.005, 0.361, 0.0097},
-    {"triangle", "Triangle", 0.268, 0.005, 0.285, 0.0093},
-    {"itriangle", "Inverted triangle", 0.355, 0.003, 0.377, 0.014},
-    {"ellipse1", "Ellipse (short)", NAN, NAN, 0.270, 0.011},
-    {"ellipse2", "Ellipse (long)", NAN, NAN, 0.302, 0.010},
-    {"bar6", "Bar (short $6d$ width)", NAN, NAN, 0.286, 0.014},
-    {"bar8", "Bar (medium $8d$ width)", NAN, NAN, 0.324, 0.012},
-    {"bar10", "Bar (long $10d$ width)", NAN, NAN, 0.373, 0.011},
-};
+// The shapes of the paper's Table I, in its order.
+std::vector<const Shape *> table1_shapes() {
+  std::vector<const Shape *> out;
+  for (const auto &s : shapes().shapes)
+    if (s.table1 > 0) out.push_back(&s);
+  std::sort(out.begin(), out.end(),
+            [](const Shape *a, const Shape *b) { return a->table1 < b->table1; });
+  return out;
+}
 
 std::string quote(const std::string &s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -172,24 +164,14 @@ RunRow row_from_json(const json &j, const std::string &path) {
 } // namespace
 
 std::optional<PaperCsd> paper_csd(const std::string &shape) {
-  for (const auto &p : kPaper)
-    if (shape == p.shape)
-      return PaperCsd{p.experiment, p.experiment_err, p.simulation, p.simulation_err};
-  return std::nullopt;
+  const Shape *s = shapes().find(shape);
+  if (!s || s->table1 == 0) return std::nullopt;
+  return s->csd;
 }
 
 std::string shape_label(const std::string &shape) {
-  for (const auto &p : kPaper)
-    if (shape == p.shape) return p.label;
-  if (shape == "none") return "No obstacle";
-  if (const auto w = bar_width(shape)) {
-    std::ostringstream o;
-    o << "Bar ($" << *w << "d$ width)";
-    return o.str();
-  }
-  if (shape == "square") return "Square ($8d$)";
-  if (shape == "diamond") return "Diamond ($8d$)";
-  return shape;
+  const Shape *s = shapes().find(shape);
+  return s ? s->label : shape;
 }
 
 json run_json(const RunRow &r, const Units &u) {
@@ -393,8 +375,7 @@ json shapes_json(const std::vector<ShapeFit> &fits) {
                       {"residual", f.origin.residuals[i]},
                       {"pull", f.origin.pulls[i]}});
     j["runs"] = runs;
-    for (const auto &p : kPaper)
-      if (f.shape == p.shape) j["paper_simulation"] = p.simulation;
+    if (const auto p = paper_csd(f.shape)) j["paper_simulation"] = p->simulation;
     out[f.shape] = j;
   }
   return out;
@@ -432,9 +413,10 @@ void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) 
   auto paper = [](double v, double e) {
     return std::isnan(v) ? std::string("-") : fmt(v, 3) + " ± " + fmt(e, 2);
   };
-  for (const auto &p : kPaper) {
-    const auto it = by.find(p.shape);
-    os << "| " << p.label << " | " << paper(p.experiment, p.experiment_err) << " | "
+  for (const Shape *s : table1_shapes()) {
+    const PaperCsd &p = s->csd;
+    const auto it = by.find(s->name);
+    os << "| " << s->label << " | " << paper(p.experiment, p.experiment_err) << " | "
        << paper(p.simulation, p.simulation_err) << " | ";
     if (it == by.end() || it->second->sources.empty()) {
       os << "- | 0 | - | - |\n";

@@ -18,8 +18,10 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 runs=$res/runs.csv
-# shapes in the report's order: the paper's, then those beyond it
-shapes="circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 bar4 bar12 square diamond"
+# the shapes in the report's order (inputs/shapes.tsv's, or $SILO_SHAPES's): the paper's, then
+# those beyond it; the tables leave out the no-obstacle scene, the snapshots show it
+all_shapes=$("$csd" shapes)
+shapes=$(grep -vx none <<< "$all_shapes" | tr '\n' ' ')
 "$csd" fit "$runs" --csv -o "$res/csd.csv"
 "$csd" fit "$runs" --markdown -o "$res/csd.md"
 "$csd" fit "$runs" > "$tmp/fit.txt"
@@ -146,8 +148,8 @@ if [[ -s $figs/csd_vs_width.dat ]]; then
   width+=$'\n\n![C_SD against bar width](reproduction/figs/csd_vs_width.png)'
 fi
 
-shots="" # the paper's shapes first, then the others
-for s in ${shapes/ellipse2 /ellipse2 none }; do # no-obstacle scene after the paper's shapes
+shots=""
+for s in $all_shapes; do
   if [[ -e $res/snapshots/$s.png ]]; then shots+="![$s](results/snapshots/$s.png) "; fi
 done
 

@@ -1,6 +1,8 @@
 """Helpers shared by the scene tests (python3 standard library only)."""
 
+import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -12,22 +14,38 @@ REPO = os.path.dirname(INPUTS)
 IN_SILO = os.path.join(INPUTS, "in.silo")
 SWEEP = os.path.join(INPUTS, "sweep")
 
-SHAPES = {  # name: (LAMMPS style, envelope width, envelope height), as in in.silo
-    "circle": ("circle", 8.0, 8.0),
-    "triangle": ("triangle", 8.0, 1 + 7 * 3 ** 0.5 / 2),
-    "itriangle": ("itriangle", 8.0, 1 + 7 * 3 ** 0.5 / 2),
-    "bar6": ("bar", 6.0, 1.0),
-    "bar8": ("bar", 8.0, 1.0),
-    "bar10": ("bar", 10.0, 1.0),
-    "ellipse1": ("ellipse", 4.62, 4.62 * 1.584),
-    "ellipse2": ("ellipse", 4.62, 4.62 * 3.146),
-    "none": ("none", 0.0, 0.0),
-    # beyond the paper
-    "bar4": ("bar", 4.0, 1.0),
-    "bar12": ("bar", 12.0, 1.0),
-    "square": ("polygon", 8.0, 8.0),
-    "diamond": ("polygon", 8.0, 8.0),
-}
+SHAPES_TSV = os.path.join(INPUTS, "shapes.tsv")
+
+
+def scene_default(name):
+    """The default value of `variable NAME index VALUE` in in.silo, as a float."""
+    with open(IN_SILO) as f:
+        for line in f:
+            w = line.split()
+            if w[:3] == ["variable", name, "index"]:
+                return float(w[3])
+    raise KeyError(f"in.silo sets no index variable {name}")
+
+
+def read_shapes(path=SHAPES_TSV, **scene):
+    """The shapes file: name -> (in.silo style, envelope width, envelope height), its LAMMPS
+    expressions evaluated at the scene variables given (the others at in.silo's defaults)."""
+    with open(path) as f:
+        rows = [l.rstrip("\n").split("\t") for l in f if l.strip() and not l.startswith("#")]
+
+    def value(expr):
+        for var in re.findall(r"\$\{(\w+)\}", expr):
+            expr = expr.replace("${" + var + "}", repr(scene.get(var, scene_default(var))))
+        return float(eval(expr.replace("^", "**"), {"__builtins__": {}, "sqrt": math.sqrt}))
+
+    shapes = {}
+    for r in rows[1:]:
+        d = dict(zip(rows[0], r))
+        shapes[d["name"]] = (d["style"], value(d["width"]), value(d["height"]))
+    return shapes
+
+
+SHAPES = read_shapes()  # every shape of inputs/shapes.tsv at in.silo's defaults
 
 
 def find_lmp():

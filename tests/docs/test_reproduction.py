@@ -120,11 +120,39 @@ def test_collect_merges(tmp):
           "--replace keeps only the runs given")
 
 
+def test_new_shape_in_report(tmp):
+    """A shape added to a shapes file ($SILO_SHAPES) appears in the report with its runs."""
+    docs = copy_docs(tmp)
+    shapes = os.path.join(tmp, "shapes.tsv")
+    with open(shapes, "w") as f:
+        f.write(read(os.path.join(REPO, "inputs", "shapes.tsv")) +
+                "disc6\tcircle\t6\t6\tno\tDisc ($6d$)\t-\t-\t-\t-\t-\n")
+    runs_csv = os.path.join(docs, "results", "runs.csv")
+    lines = read(runs_csv).splitlines()
+    # the square's runs again as disc6's: the same numbers under the new name
+    disc = [l.replace("square", "disc6") for l in lines[1:] if l.split(",")[1] == "square"]
+    with open(runs_csv, "w") as f:
+        f.write("\n".join(lines + disc) + "\n")
+    env = dict(os.environ, SILO_SHAPES=shapes)
+    r = subprocess.run(["bash", os.path.join(docs, "reproduction", "make.sh"), CSD],
+                       capture_output=True, text=True, env=env)
+    check(r.returncode == 0, f"make.sh runs with the fixture's shapes ({r.stderr.strip()[-300:]})")
+    md = read(os.path.join(docs, "reproduction.md"))
+    square = [l for l in md.splitlines() if l.startswith("| Square ($8d$) (not in the paper) |")]
+    check(len(square) == 1 and
+          square[0].replace("Square ($8d$)", "Disc ($6d$)") in md.splitlines(),
+          "the C_SD table has a row for disc6 under its label, with the square's numbers")
+    per_shape = [l for l in md.splitlines() if l.startswith("| disc6 |")]
+    check(len(per_shape) == md.count("| square |") and per_shape,
+          f"every per-shape table that has the square has disc6 ({len(per_shape)} rows)")
+
+
 def main():
     if not CSD:
         print("no csd: set SILO_CSD")
         return 1
-    for t in (test_report_regenerates, test_unknown_variant_is_refused, test_collect_merges):
+    for t in (test_report_regenerates, test_unknown_variant_is_refused, test_collect_merges,
+              test_new_shape_in_report):
         with tempfile.TemporaryDirectory() as tmp:
             t(tmp)
     return 0

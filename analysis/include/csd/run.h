@@ -18,7 +18,7 @@ constexpr const char *kUnknownShape = "unknown";
 
 // Scene parameters of a run, as given on the command line (or read back from a table).
 struct RunMeta {
-  // circle, triangle, itriangle, bar6, bar8, bar10, ellipse1, ellipse2, none (no obstacle), ...
+  // a name of shapes() (inputs/shapes.tsv: circle, ..., none for no obstacle) or kUnknownShape
   std::string shape = kUnknownShape;
   double W = 0; // exit width, d
   double L = 0; // exit plane to the obstacle's lowest point, d

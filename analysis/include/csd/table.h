@@ -5,6 +5,7 @@
 
 #include "csd/csdfit.h"
 #include "csd/run.h"
+#include "csd/shapes.h"
 
 #include <nlohmann/json.hpp>
 
@@ -49,14 +50,10 @@ nlohmann::json shapes_json(const std::vector<ShapeFit> &fits);
 void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits);
 void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits);
 
-// The paper's Table I for one shape: C_SD and its standard error from experiment and from
-// simulation (NAN where the paper gives none); nullopt for a shape the paper did not study.
-struct PaperCsd {
-  double experiment, experiment_err, simulation, simulation_err;
-};
+// The paper's Table I for one shape (shapes()); nullopt for a shape the paper did not study.
 std::optional<PaperCsd> paper_csd(const std::string &shape);
 
-// Human name of a shape as in the paper's Table I ("Inverted triangle", "Bar (short 6d width)").
+// The label of a shape in shapes() ("Inverted triangle", "Bar (short $6d$ width)"), else its name.
 std::string shape_label(const std::string &shape);
 
 } // namespace csd

@@ -10,7 +10,8 @@ lmp=${1:-${SILO_LMP:-lmp_silo}}
 work=${2:-$(mktemp -d)}
 in=$(cd "$here/../../../inputs" && pwd)/in.silo
 shift $(($# < 2 ? $# : 2))
-shapes=${*:-circle triangle itriangle bar6 bar8 bar10 ellipse1 ellipse2 none bar4 bar12 square diamond}
+# the names of inputs/shapes.tsv (comments and its header line left out)
+shapes=${*:-$(awk -F'\t' '!/^#/ && NF && ++n > 1 {print $1}' "$(dirname "$in")/shapes.tsv")}
 for s in $shapes; do
   mkdir -p "$work/$s"
   (cd "$work/$s" && "$lmp" -in "$in" -var shape $s -var W 6 -var L 6.3 -var seed 5 \

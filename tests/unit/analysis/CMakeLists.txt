@@ -15,10 +15,12 @@ add_executable(csd_tests
   test_budget.cpp
   test_csdmodel.cpp
   test_coverage.cpp
-  test_stream.cpp)
+  test_stream.cpp
+  test_shapes.cpp)
 target_link_libraries(csd_tests PRIVATE csd GTest::gtest GTest::gtest_main)
 target_compile_definitions(csd_tests PRIVATE
   CSD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CSD_BIN="$<TARGET_FILE:csd_cli>")
 add_dependencies(csd_tests csd_cli)
 silo_warnings(csd_tests)
