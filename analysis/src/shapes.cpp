@@ -23,9 +23,10 @@ constexpr const char *kColumns[] = {"name",   "style", "width",   "height", "pap
                                     "table1", "exp",   "exp_err", "sim",    "sim_err"};
 constexpr std::size_t kNColumns = std::size(kColumns);
 
-constexpr const char *kBegin = "# ---- shape table: generated from inputs/shapes.tsv by `csd "
-                               "shapes --in-silo inputs/in.silo`; edit that file, not these "
-                               "lines ----";
+constexpr const char *kBegin =
+    "# ---- shape table: generated from inputs/shapes.tsv (csd shapes --in-silo "
+    "inputs/in.silo -o inputs/in.silo); edit that file, not these "
+    "lines ----";
 constexpr const char *kEnd = "# ---- end of the generated shape table ----";
 
 std::vector<std::string> split_tabs(const std::string &line) {

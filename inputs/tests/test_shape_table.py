@@ -31,8 +31,8 @@ def main():
     if not CSD:
         sys.exit("test: no csd (set SILO_CSD)")
     lmp = find_lmp()
-    c = Checks("test_shapes")
-    root = workdir("silo-shapes-file-")
+    c = Checks("test_shape_table")
+    root = workdir("silo-shape-table-")
     c.cleanup.append(root)
 
     r = run([CSD, "shapes", "--in-silo", IN_SILO], cwd=root)

@@ -23,7 +23,7 @@ csd::ShapeTable parse(const std::string &text) {
 
 } // namespace
 
-TEST(Shapes, BuiltInTableIsTheSourceFile) {
+TEST(ShapeTable, BuiltInTableIsTheSourceFile) {
   const auto file = csd::read_shapes(std::string(CSD_SOURCE_DIR) + "/inputs/shapes.tsv");
   const auto &built = csd::shapes();
   ASSERT_EQ(built.shapes.size(), file.shapes.size()) << "rebuild after editing shapes.tsv";
@@ -44,7 +44,7 @@ TEST(Shapes, BuiltInTableIsTheSourceFile) {
             "paper's) or bar4, bar12, square, diamond");
 }
 
-TEST(Shapes, ParsesAFixtureWithANewShape) {
+TEST(ShapeTable, ParsesAFixtureWithANewShape) {
   const auto t = parse("# a comment\n" + kHeader +
                        "circle\tcircle\t8\t8\tyes\tCircle\t1\t0.353\t0.005\t0.361\t0.0097\n\n"
                        "disc6\tcircle\t6\t6\tno\tDisc ($6d$)\t-\t-\t-\t-\t-\n");
@@ -65,7 +65,7 @@ TEST(Shapes, ParsesAFixtureWithANewShape) {
       << lmp;
 }
 
-TEST(Shapes, RefusesBadFiles) {
+TEST(ShapeTable, RefusesBadFiles) {
   const std::string row = "circle\tcircle\t8\t8\tyes\tCircle\t1\t0.353\t0.005\t0.361\t0.0097\n";
   expect_error<csd::ParseError>([] { parse("name\tstyle\n"); }, {"fixture.tsv:1:", "header"});
   expect_error<csd::ParseError>([] { parse(kHeader); }, {"no shape"});
@@ -80,8 +80,7 @@ TEST(Shapes, RefusesBadFiles) {
   expect_error<csd::ParseError>(
       [&] { parse(kHeader + "a\tcircle\t8\t8\tmaybe\tA\t-\t-\t-\t-\t-\n"); }, {"yes or no"});
   expect_error<csd::ParseError>(
-      [&] { parse(kHeader + "a\tcircle\t8\t8\tno\tA\t1\t-\t-\t0.3\t-\n"); },
-      {"without its error"});
+      [&] { parse(kHeader + "a\tcircle\t8\t8\tno\tA\t1\t-\t-\t0.3\t-\n"); }, {"without its error"});
   expect_error<csd::ParseError>(
       [&] { parse(kHeader + "a\tcircle\t8\t8\tno\tA\t-\t-\t-\t0.3\t0.01\n"); },
       {"exactly when it has a Table I row"});
@@ -89,13 +88,12 @@ TEST(Shapes, RefusesBadFiles) {
       [&] { parse(kHeader + row + "a\tcircle\t8\t8\tno\tA\t1\t-\t-\t0.3\t0.01\n"); },
       {"Table I row 1 of another shape"});
   expect_error<csd::ParseError>(
-      [&] { parse(kHeader + "a\tcircle\t8\t8\tno\tA\t1\t-\t-\tx\t0.01\n"); },
-      {"neither a number"});
+      [&] { parse(kHeader + "a\tcircle\t8\t8\tno\tA\t1\t-\t-\tx\t0.01\n"); }, {"neither a number"});
   expect_error<csd::ParseError>([] { csd::read_shapes("/nonexistent/shapes.tsv"); },
                                 {"/nonexistent/shapes.tsv", "cannot be opened"});
 }
 
-TEST(Shapes, SplicesTheTableIntoAnInput) {
+TEST(ShapeTable, SplicesTheTableIntoAnInput) {
   const auto t = parse(kHeader + "circle\tcircle\t8\t8\tyes\tCircle\t-\t-\t-\t-\t-\n");
   const auto table = csd::shapes_lammps(t);
   const auto end = table.substr(table.rfind('\n', table.size() - 2) + 1);
