@@ -3,6 +3,7 @@
 #include "csd/errors.h"
 #include "csd/plot.h"
 #include "csd/profile.h"
+#include "csd/shapes.h"
 
 #include <gtest/gtest.h>
 
@@ -190,15 +191,19 @@ TEST(Plot, VsWidthFitsTheBarsPerExitWidth) {
 // default line types repeat their colours after 8, so bar10 and ellipse2 used to share one).
 TEST(Plot, CsdFigureGivesEveryShapeItsOwnColour) {
   std::vector<csd::RunRow> runs;
-  for (const char *s : {"circle", "triangle", "itriangle", "bar4", "bar6", "bar8", "bar10", "bar12",
-                        "ellipse1", "ellipse2", "square", "diamond"})
+  std::size_t n = 0; // every shape with an obstacle
+  for (const auto &shape : csd::shapes().shapes) {
+    if (shape.style == "none") continue;
+    ++n;
     for (int k = 0; k < 2; ++k) {
       csd::RunRow r;
-      r.source = std::string(s) + std::to_string(k);
-      r.meta = {s, 6, 8.0 + k, 1};
+      r.source = shape.name + std::to_string(k);
+      r.meta = {shape.name, 6, 8.0 + k, 1};
       r.Q = 10 + k, r.Q_err = 0.1, r.dFdt = -2 - k, r.dFdt_err = 0.1, r.tmin = 0, r.tmax = 100;
       runs.push_back(r);
     }
+  }
+  ASSERT_GT(n, 8u) << "more shapes than gnuplot's 8 default colours";
   csd::PlotOptions opt;
   opt.outdir = ::testing::TempDir();
   opt.run = false;
@@ -212,8 +217,8 @@ TEST(Plot, CsdFigureGivesEveryShapeItsOwnColour) {
     const std::size_t q = script.find(" t '", p); // "' pt N" between the colour and the title
     points.insert(script.substr(p + 27, q - p - 27));
   }
-  EXPECT_EQ(colours.size(), 12u) << script;
-  EXPECT_EQ(points.size(), 12u) << script;
+  EXPECT_EQ(colours.size(), n) << script;
+  EXPECT_EQ(points.size(), n) << script;
 }
 
 // Per-run C_SD against L: one data block per exit width holding each run's |dF/dt| / (g Q_mass),
