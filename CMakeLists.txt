@@ -44,9 +44,8 @@ if(BUILD_TESTING)
   include(GoogleTest)
 endif()
 
-if(SILO_BUILD_PLUGIN AND NOT SILO_BUILD_ANALYSIS)
-  message(FATAL_ERROR "The plugin's fix stability uses the analysis library's contact formulas "
-                      "(csd_contact): keep SILO_BUILD_ANALYSIS ON.")
+if(SILO_BUILD_PLUGIN OR SILO_BUILD_ANALYSIS)
+  add_subdirectory(core) # shared by both; the plugin links nothing else of ours
 endif()
 if(SILO_BUILD_ANALYSIS)
   add_subdirectory(analysis)

@@ -6,13 +6,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 
-# The contact formulas alone (GSL only): also linked into the LAMMPS plugin's stability guard.
-add_library(csd_contact STATIC src/stability.cpp src/errors.cpp src/gsl_guard.cpp)
-target_include_directories(csd_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csd_contact PUBLIC GSL::gsl)
-silo_warnings(csd_contact)
-
 add_library(csd STATIC
+  src/errors.cpp
   src/lines.cpp
   src/avetime.cpp
   src/dump.cpp
@@ -34,7 +29,7 @@ add_library(csd STATIC
   src/budget.cpp
   src/csdmodel.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
+target_link_libraries(csd PUBLIC silo_core GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen fmt::fmt)
 silo_warnings(csd)
 

@@ -88,11 +88,11 @@ void ComputeObstacleProfile::init() {
   if (!fix)
     error->all(FLERR, "compute obstacle/profile: fix {} is a fix {}, not a fix obstacle", fixid,
                modify->fix[ifix]->style);
-  const SiloShapes::Outline &outline = fix->outline;
+  const SiloShapes::Outline &outline = fix->centre_line();
   if (!(outline.length() > 0.0))
     error->all(FLERR, "compute obstacle/profile: the outline of fix {} ({}) has zero length", fixid,
-               fix->shape);
-  fix->keep_grain_forces = 1;
+               fix->shape_name());
+  fix->keep_grain_forces();
 
   width = outline.length() / nbins;
   for (int b = 0; b < nbins; b++) {
@@ -105,8 +105,8 @@ void ComputeObstacleProfile::init() {
   grain_bin.clear();
   for (int b = 0; b < nbins; b++)
     array[b][NGRAINS] = 0.0;
-  for (size_t k = 0; k < fix->gx.size(); k++) {
-    grain_bin.push_back(bin(outline.locate({fix->gx[k], fix->gy[k]}).s));
+  for (size_t k = 0; k < fix->grain_x().size(); k++) {
+    grain_bin.push_back(bin(outline.locate({fix->grain_x()[k], fix->grain_y()[k]}).s));
     array[grain_bin.back()][NGRAINS] += 1.0;
   }
 }
@@ -115,7 +115,7 @@ void ComputeObstacleProfile::init() {
 // The bin of arc length s.
 
 int ComputeObstacleProfile::bin(double s) const {
-  if (fix->outline.closed())
+  if (fix->centre_line().closed())
     return static_cast<int>(std::floor(s / width + 0.5 + EDGE_TOL)) % nbins;
   const int b = static_cast<int>(std::floor(s / width + EDGE_TOL));
   return b < 0 ? 0 : (b >= nbins ? nbins - 1 : b);
@@ -127,7 +127,9 @@ int ComputeObstacleProfile::bin(double s) const {
 
 void ComputeObstacleProfile::compute_array() {
   invoked_array = update->ntimestep;
-  if (fix->fgrain.size() != 2 * fix->mine.size())
+  const std::vector<int> &mine = fix->owned();
+  const std::vector<double> &fgrain = fix->owned_forces();
+  if (fgrain.size() != 2 * mine.size())
     error->all(FLERR,
                "compute obstacle/profile: fix {} has not read its grains' forces this run "
                "yet (invoke this compute during or after a run)",
@@ -135,10 +137,10 @@ void ComputeObstacleProfile::compute_array() {
   std::fill(tally.begin(), tally.end(), 0.0);
 
   double **x = atom->x;
-  for (size_t k = 0; k < fix->mine.size(); k++) {
-    const int i = fix->mine[k];
-    const SiloShapes::Location loc = fix->outline.locate({x[i][0], x[i][1]});
-    const double fx = fix->fgrain[2 * k], fy = fix->fgrain[2 * k + 1];
+  for (size_t k = 0; k < mine.size(); k++) {
+    const int i = mine[k];
+    const SiloShapes::Location loc = fix->centre_line().locate({x[i][0], x[i][1]});
+    const double fx = fgrain[2 * k], fy = fgrain[2 * k + 1];
     double *t = &tally[static_cast<size_t>(bin(loc.s)) * NSUMS];
     t[SUM_FN] += fx * loc.normal.x + fy * loc.normal.y;
     t[SUM_FT] += fx * loc.tangent.x + fy * loc.tangent.y;
@@ -146,7 +148,7 @@ void ComputeObstacleProfile::compute_array() {
     t[SUM_FY] += fy;
   }
 
-  const int frozenbit = group->bitmask[group->find(FixObstacle::FROZEN_GROUP)];
+  const int frozenbit = group->bitmask[group->find(SiloFrozenGroup::GROUP)];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || (atom->mask[i] & frozenbit)) continue;
     const int k = fix->touching(x[i][0], x[i][1], atom->radius[i]);

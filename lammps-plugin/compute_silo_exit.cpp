@@ -20,7 +20,7 @@
 #include "modify.h"
 #include "update.h"
 
-#include "shapes.h"
+#include "silo/shapes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -104,7 +104,7 @@ ComputeSiloExit::~ComputeSiloExit() {
 // Frozen grains are never counted; the loading column sits over the obstacle's envelope.
 
 void ComputeSiloExit::init() {
-  const int ifrozen = group->find(FixObstacle::FROZEN_GROUP);
+  const int ifrozen = group->find(SiloFrozenGroup::GROUP);
   frozenbit = ifrozen >= 0 ? group->bitmask[ifrozen] : 0;
   if (obsid.empty()) return;
   const int ifix = modify->find_fix(obsid);
@@ -113,9 +113,10 @@ void ComputeSiloExit::init() {
   if (!obs)
     error->all(FLERR, "compute silo/exit: loading: fix {} is a fix {}, not a fix obstacle", obsid,
                modify->fix[ifix]->style);
-  const double xc = 0.5 * (obs->bxlo + obs->bxhi);
-  const double w = colw > 0.0 ? colw : obs->bxhi - obs->bxlo;
-  colxlo = xc - 0.5 * w, colxhi = xc + 0.5 * w, coly = obs->byhi;
+  const FixObstacle::Bounds box = obs->bounds();
+  const double xc = 0.5 * (box.xlo + box.xhi);
+  const double w = colw > 0.0 ? colw : box.xhi - box.xlo;
+  colxlo = xc - 0.5 * w, colxhi = xc + 0.5 * w, coly = box.yhi;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -14,7 +14,8 @@ FixStyle(obstacle,FixObstacle);
 
 #include "fix.h"
 
-#include "shapes.h"
+#include "obstacle_parts.h"
+#include "silo/shapes.h"
 
 #include <string>
 #include <vector>
@@ -22,9 +23,6 @@ FixStyle(obstacle,FixObstacle);
 namespace LAMMPS_NS {
 
 class FixObstacle : public Fix {
-  friend class ComputeObstacleProfile;
-  friend class ComputeSiloExit;
-
  public:
   FixObstacle(class LAMMPS *, int, char **);
   void post_constructor() override;
@@ -37,38 +35,36 @@ class FixObstacle : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  // name of the group holding the grains of every obstacle and floor
-  static constexpr const char *FROZEN_GROUP = "silo_frozen";
-  // ID of the fix freeze/silo that marks that group for the granular pair styles
-  static constexpr const char *FREEZE_FIX = "silo_freeze";
+  // What compute obstacle/profile and compute silo/exit read of the structure (valid after
+  // post_constructor; every rank holds the whole structure's grain list).
+  struct Bounds {
+    double xlo, xhi, ylo, yhi; // bounding box of the grains' discs (length)
+  };
+  const std::string &shape_name() const { return shape; }
+  const SiloShapes::Outline &centre_line() const { return outline; }
+  Bounds bounds() const { return {grains.xlo, grains.xhi, grains.ylo, grains.yhi}; }
+  const std::vector<double> &grain_x() const { return grains.x; } // centres of all its grains
+  const std::vector<double> &grain_y() const { return grains.y; }
+  // The structure's grain that a disc (centre, radius) overlaps most deeply, or -1.
+  int touching(double x, double y, double r) const { return reporter.touching(x, y, r); }
+  // From now on, keep each owned grain's force of every step (owned_forces()).
+  void keep_grain_forces() { reporter.keep_grain_forces(); }
+  // Local indices of the structure's grains owned by this rank, and their Fx, Fy (interleaved,
+  // as read in post_force before they are zeroed; empty until keep_grain_forces()).
+  const std::vector<int> &owned() const { return freezer.owned(); }
+  const std::vector<double> &owned_forces() const { return reporter.grain_forces(); }
 
  protected:
-  std::string shape;              // shape name, for messages
-  int type;                       // atom type of the grains
-  double diameter, density;       // grain diameter (length) and density (mass/length^3)
-  double xref, yref;              // reference point of the torque (length)
-  int torque_given;               // 1 if the user set the reference point
-  std::vector<double> gx, gy, gr; // centres and radii of all grains of this structure
-  double bxlo, bxhi, bylo, byhi;  // bounding box of those grains' discs
-  bigint ngrains;                 // number of grains it is made of
-
-  std::vector<int> mine;       // local indices of this structure's grains owned here
-  double fsum[3], fsum_all[3]; // Fx, Fy, torque z on the owned grains / on all grains
-  int force_flag;              // 1 if fsum_all is reduced for this step
-  bigint contact_step;         // step at which ncontact was last counted
-  double ncontact;             // moving grains touching the structure
-
+  std::string shape;           // shape name, for messages
+  int type;                    // atom type of the grains
+  double diameter, density;    // grain diameter (length) and density (mass/length^3)
+  double xref, yref;           // reference point of the torque (length)
+  int torque_given;            // 1 if the user set the reference point
   SiloShapes::Outline outline; // centre line of the outline grains, for the load profile
-  int keep_grain_forces;       // 1 once a compute asks for the force on each grain
-  std::vector<double> fgrain;  // Fx, Fy of each grain in mine, as read in post_force
-
-  void build();
-  void adopt();
-  void gather();
-  void refresh_local();
-  void count_contacts();
-  int touching(double, double, double) const;
-  void ensure_frozen_group();
+  ObstacleGrains grains;       // planned, then (post_constructor) the grains of the group
+  SiloFrozenGroup frozen;      // the group, marker fix and exclusion shared by every obstacle
+  ObstacleFreezer freezer;     // holds the owned grains still
+  ObstacleReporter reporter;   // force, torque, contacts (after freezer: it reads its list)
 };
 
 } // namespace LAMMPS_NS

@@ -28,7 +28,7 @@
 
 #include "GRANULAR/fix_wall_gran.h"
 
-#include "csd/stability.h"
+#include "silo/contact.h"
 #include "silo_compat.h"
 
 #include <algorithm>
@@ -40,8 +40,8 @@ using namespace FixConst;
 
 namespace {
 
-const char *model_name(csd::ContactModel m) {
-  return m == csd::ContactModel::Hertz ? "Hertz" : "Hooke";
+const char *model_name(silo::ContactModel m) {
+  return m == silo::ContactModel::Hertz ? "Hertz" : "Hooke";
 }
 
 constexpr const char *CHECKED_MODELS =
@@ -53,10 +53,10 @@ constexpr const char *CHECKED_MODELS =
 // Hertz with the viscoelastic one. in.mass and in.partner must be set (velocity damping's
 // coefficient is per effective mass).
 
-bool to_csd(const SiloCompat::NormalContact &c, csd::ContactInput &in) {
+bool to_csd(const SiloCompat::NormalContact &c, silo::ContactInput &in) {
   in.kn = c.k;
   if (c.normal == "hooke") {
-    in.model = csd::ContactModel::Hooke;
+    in.model = silo::ContactModel::Hooke;
     if (c.damping == "none") {
       in.gamma_n = 0.0;
     } else if (c.damping == "mass_velocity") {
@@ -64,14 +64,14 @@ bool to_csd(const SiloCompat::NormalContact &c, csd::ContactInput &in) {
     } else if (c.damping == "velocity") {
       // F = -damp v_n = -meff (damp / meff) v_n
       in.gamma_n = 0.0;
-      in.gamma_n = c.damp / csd::contact(in).meff;
+      in.gamma_n = c.damp / silo::contact(in).meff;
     } else {
       return false;
     }
     return true;
   }
   if (c.normal == "hertz" || c.normal == "hertz/material") {
-    in.model = csd::ContactModel::Hertz;
+    in.model = silo::ContactModel::Hertz;
     if (c.damping == "none")
       in.gamma_n = 0.0;
     else if (c.damping == "viscoelastic")
@@ -90,7 +90,7 @@ bool to_csd(const SiloCompat::NormalContact &c, csd::ContactInput &in) {
 
 FixStability::FixStability(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), vimpact(-1.0), max_overlap(0.1), max_speed(-1.0),
-      warn_divisor(csd::kDtWarnDivisor), fail_divisor(csd::kDtFailDivisor), tcontact(0.0),
+      warn_divisor(silo::kDtWarnDivisor), fail_divisor(silo::kDtFailDivisor), tcontact(0.0),
       restitution(1.0), dt_max(0.0), dt_hard(0.0), overlap_seen(0.0), speed_seen(0.0) {
   nevery = 1000;
   int iarg = 3;
@@ -188,14 +188,14 @@ void FixStability::init() {
   struct Kind {
     std::string name;
     SiloCompat::NormalContact law;
-    csd::Partner partner;
+    silo::Partner partner;
   };
   std::vector<Kind> kinds;
   for (const auto &law : laws) {
     const std::string types =
         law.itype ? fmt::format(" (types {} {})", law.itype, law.jtype) : std::string();
-    kinds.push_back({"grain-grain" + types, law, csd::Partner::Grain});
-    kinds.push_back({"grain-frozen grain" + types, law, csd::Partner::FrozenGrain});
+    kinds.push_back({"grain-grain" + types, law, silo::Partner::Grain});
+    kinds.push_back({"grain-frozen grain" + types, law, silo::Partner::FrozenGrain});
   }
   for (int i = 0; i < modify->nfix; i++) {
     auto wall = dynamic_cast<FixWallGran *>(modify->fix[i]);
@@ -203,20 +203,20 @@ void FixStability::init() {
     SiloCompat::NormalContact law;
     if (!SiloCompat::wall_contact(wall, laws.front(), law, why))
       error->all(FLERR, "fix stability: cannot check fix {} ({}): {}", wall->id, wall->style, why);
-    kinds.push_back({fmt::format("grain-wall {}", wall->id), law, csd::Partner::Wall});
+    kinds.push_back({fmt::format("grain-wall {}", wall->id), law, silo::Partner::Wall});
   }
 
   tcontact = dt_max = dt_hard = 1e300;
   std::string report;
   for (const Kind &k : kinds) {
-    csd::ContactInput in;
+    silo::ContactInput in;
     in.mass = all[0];
     in.radius = all[1];
     in.partner = k.partner;
     in.v = v;
     in.warn_divisor = warn_divisor;
     in.fail_divisor = fail_divisor;
-    csd::ContactResult r;
+    silo::ContactResult r;
     try {
       if (!to_csd(k.law, in)) {
         if (comm->me == 0)
@@ -225,7 +225,7 @@ void FixStability::init() {
                          k.name, k.law.normal, k.law.damping, CHECKED_MODELS);
         continue;
       }
-      r = csd::contact(in);
+      r = silo::contact(in);
     } catch (std::exception &e) {
       error->all(FLERR, "fix stability: {} contact ({} kn = {}, gamma_n = {}): {}", k.name,
                  model_name(in.model), in.kn, in.gamma_n, e.what());

@@ -11,11 +11,11 @@ namespace csdcli {
 
 namespace {
 
-const std::map<std::string, csd::ContactModel> kModels = {{"hooke", csd::ContactModel::Hooke},
-                                                          {"hertz", csd::ContactModel::Hertz}};
-const std::map<std::string, csd::Partner> kPartners = {{"grain", csd::Partner::Grain},
-                                                       {"frozen", csd::Partner::FrozenGrain},
-                                                       {"wall", csd::Partner::Wall}};
+const std::map<std::string, silo::ContactModel> kModels = {{"hooke", silo::ContactModel::Hooke},
+                                                           {"hertz", silo::ContactModel::Hertz}};
+const std::map<std::string, silo::Partner> kPartners = {{"grain", silo::Partner::Grain},
+                                                        {"frozen", silo::Partner::FrozenGrain},
+                                                        {"wall", silo::Partner::Wall}};
 
 } // namespace
 
@@ -24,7 +24,7 @@ CLI::App *add_stability(CLI::App &app, StabilityOptions &opt) {
       "stability", "Contact duration, restitution and time-step limits of LAMMPS gran/hooke and "
                    "gran/hertz/history contacts, without running LAMMPS (input's units). Exit "
                    "status 3 when --dt exceeds the hard limit");
-  csd::ContactInput &st = opt.contact;
+  silo::ContactInput &st = opt.contact;
   c->add_option("--model", opt.model, "hooke or hertz")
       ->capture_default_str()
       ->check(CLI::IsMember(kModels));
@@ -54,12 +54,12 @@ CLI::App *add_stability(CLI::App &app, StabilityOptions &opt) {
 }
 
 int cmd_stability(const StabilityOptions &opt) {
-  csd::ContactInput in = opt.contact;
+  silo::ContactInput in = opt.contact;
   in.model = kModels.at(opt.model);
   in.partner = kPartners.at(opt.partner);
-  const csd::ContactResult r = csd::contact(in);
+  const silo::ContactResult r = silo::contact(in);
   const auto &dt = opt.dt;
-  const std::string verdict = dt ? csd::classify_dt(r, *dt) : "";
+  const std::string verdict = dt ? silo::classify_dt(r, *dt) : "";
   if (opt.format == Format::json) {
     nlohmann::json j = {{"model", opt.model},
                         {"partner", opt.partner},
@@ -74,7 +74,7 @@ int cmd_stability(const StabilityOptions &opt) {
                         {"dt_hard", r.dt_hard},
                         {"warn_divisor", in.warn_divisor},
                         {"fail_divisor", in.fail_divisor}};
-    if (in.model == csd::ContactModel::Hooke) j["omega0"] = r.omega0;
+    if (in.model == silo::ContactModel::Hooke) j["omega0"] = r.omega0;
     if (dt) {
       j["dt"] = *dt;
       j["steps_per_contact"] = r.contact_time / *dt;

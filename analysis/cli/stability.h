@@ -3,7 +3,7 @@
 
 #include "options.h"
 
-#include "csd/stability.h"
+#include "silo/contact.h"
 
 #include <CLI/CLI.hpp>
 
@@ -13,7 +13,7 @@
 namespace csdcli {
 
 struct StabilityOptions {
-  csd::ContactInput contact; // model and partner: from the two names below
+  silo::ContactInput contact; // model and partner: from the two names below
   std::string model = "hertz", partner = "grain";
   std::optional<double> dt; // the time step to check
   Format format = Format::text;

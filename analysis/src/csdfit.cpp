@@ -1,7 +1,7 @@
 #include "csd/csdfit.h"
 
 #include "csd/errors.h"
-#include "csd/gsl_guard.h"
+#include "silo/gsl_guard.h"
 
 #include <gsl/gsl_roots.h>
 
@@ -74,15 +74,15 @@ OriginFit fit_through_origin(const std::vector<XYPoint> &p) {
   }
   double c = c0;
   if (dchi2(lo, &params) * dchi2(hi, &params) <= 0) {
-    const GslStatusScope gsl;
+    const silo::GslStatusScope gsl;
     const char *what = "The through-origin C_SD fit (Brent root of dS/dC)";
     const char *advice = "check the runs' Q, dF/dt and errors for absurd values.";
     std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
         gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-    if (!s) check_gsl(GSL_ENOMEM, what, "out of memory.");
-    check_gsl(gsl_root_fsolver_set(s.get(), &fn, lo, hi), what, advice);
+    if (!s) silo::check_gsl(GSL_ENOMEM, what, "out of memory.");
+    silo::check_gsl(gsl_root_fsolver_set(s.get(), &fn, lo, hi), what, advice);
     for (int it = 0; it < 200; ++it) {
-      check_gsl(gsl_root_fsolver_iterate(s.get()), what, advice);
+      silo::check_gsl(gsl_root_fsolver_iterate(s.get()), what, advice);
       c = gsl_root_fsolver_root(s.get());
       if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s.get()),
                                  gsl_root_fsolver_x_upper(s.get()), 0, 1e-14) == GSL_SUCCESS)

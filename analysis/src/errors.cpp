@@ -14,9 +14,6 @@ std::string locate(const std::string &file, std::size_t line) {
 ParseError::ParseError(std::string file, std::size_t line, const std::string &message)
     : std::runtime_error(locate(file, line) + message), file_(std::move(file)), line_(line) {}
 
-NumericalError::NumericalError(const std::string &message, int status)
-    : AnalysisError(message), status_(status) {}
-
 std::string quote_text(std::string_view text, std::size_t max_chars) {
   std::string q = "'";
   for (std::size_t i = 0; i < text.size() && i < max_chars; ++i) {

@@ -1,7 +1,7 @@
 #include "csd/fit.h"
 
 #include "csd/errors.h"
-#include "csd/gsl_guard.h"
+#include "silo/gsl_guard.h"
 
 #include <gsl/gsl_fft_halfcomplex.h>
 #include <gsl/gsl_fft_real.h>
@@ -23,9 +23,10 @@ std::vector<double> lag_sums(const std::vector<double> &x) {
     m <<= 1;
   std::vector<double> buf(m, 0.0);
   std::copy(x.begin(), x.end(), buf.begin());
-  const GslStatusScope gsl;
+  const silo::GslStatusScope gsl;
   const char *advice = "the series is too long or not finite.";
-  check_gsl(gsl_fft_real_radix2_transform(buf.data(), 1, m), "The autocorrelation FFT", advice);
+  silo::check_gsl(gsl_fft_real_radix2_transform(buf.data(), 1, m), "The autocorrelation FFT",
+                  advice);
   // Halfcomplex layout: buf[0] = re0, buf[k] = re_k, buf[m-k] = im_k, buf[m/2] = re_{m/2}.
   buf[0] = buf[0] * buf[0];
   buf[m / 2] = buf[m / 2] * buf[m / 2];
@@ -33,8 +34,8 @@ std::vector<double> lag_sums(const std::vector<double> &x) {
     buf[k] = buf[k] * buf[k] + buf[m - k] * buf[m - k];
     buf[m - k] = 0;
   }
-  check_gsl(gsl_fft_halfcomplex_radix2_inverse(buf.data(), 1, m), "The autocorrelation FFT",
-            advice);
+  silo::check_gsl(gsl_fft_halfcomplex_radix2_inverse(buf.data(), 1, m), "The autocorrelation FFT",
+                  advice);
   buf.resize(n);
   return buf;
 }
@@ -95,9 +96,9 @@ Ols ols(const std::vector<double> &t, const std::vector<double> &y, std::size_t 
   if (std::all_of(tp, tp + f.n, [&](double v) { return v == tp[0]; }))
     throw AnalysisError("All times in the fit window are equal; no slope can be fitted.");
   double c0, c1, cov00, cov01, cov11, sumsq;
-  const GslStatusScope gsl;
-  check_gsl(gsl_fit_linear(tp, 1, yp, 1, f.n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq),
-            "The least-squares line", "check the window (--tmin/--tmax).");
+  const silo::GslStatusScope gsl;
+  silo::check_gsl(gsl_fit_linear(tp, 1, yp, 1, f.n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq),
+                  "The least-squares line", "check the window (--tmin/--tmax).");
   f.intercept = c0;
   f.slope = c1;
   f.slope_err_ols = std::sqrt(cov11);

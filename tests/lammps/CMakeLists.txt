@@ -5,7 +5,7 @@ set(SILO_PLUGIN_LMP "" CACHE FILEPATH "lmp with the PLUGIN package, for the plug
 add_library(silo_testlib STATIC silo_test.cpp)
 silo_lammps_headers(silo_testlib)
 target_include_directories(silo_testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(silo_testlib PUBLIC silo_styles csd_contact LAMMPS::lammps GTest::gtest MPI::MPI_CXX)
+target_link_libraries(silo_testlib PUBLIC silo_styles LAMMPS::lammps GTest::gtest MPI::MPI_CXX)
 target_compile_definitions(silo_testlib PUBLIC
   SILO_LMP_SILO="$<TARGET_FILE:lmp_silo>"
   SILO_PLUGIN_SO="$<TARGET_FILE:siloplugin>"

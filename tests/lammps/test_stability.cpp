@@ -6,7 +6,7 @@
 #include "atom.h"
 #include "lammps.h"
 
-#include "csd/stability.h"
+#include "silo/contact.h"
 #include "silo_compat.h"
 
 #include <gtest/gtest.h>
@@ -32,11 +32,11 @@ struct Collision {
 
 // Two unit grains meet head-on at relative speed v; dt = t_c / steps, t_c from the model.
 Collision head_on(double kn, double gamma_n, double v, double steps, const std::string &pair) {
-  csd::ContactInput in;
+  silo::ContactInput in;
   in.kn = kn;
   in.gamma_n = gamma_n;
   in.v = v;
-  const double tc = csd::contact(in).contact_time;
+  const double tc = silo::contact(in).contact_time;
   const double dt = tc / steps;
   Lammps l;
   l.cmd("units lj\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
@@ -94,11 +94,11 @@ TEST_P(HeadOn, DampedRestitutionMatchesTheModelAndFallsWithImpactSpeed) {
   // the paper's kn = 2e8, gamma_n = 1e4: e ~ 0.96 at v = 1, lower at higher speed
   double previous = 1.0;
   for (const double v : {0.25, 1.0, 4.0}) {
-    csd::ContactInput in;
+    silo::ContactInput in;
     in.kn = 2e8;
     in.gamma_n = 1e4;
     in.v = v;
-    const double e_model = csd::contact(in).restitution;
+    const double e_model = silo::contact(in).restitution;
     const Collision c = head_on(2e8, 1e4, v, 200, GetParam());
     std::printf("kn=2e8 gamma_n=1e4 v=%g: e = %.5f (model %.5f)\n", v, c.restitution, e_model);
     EXPECT_NEAR(c.restitution, e_model, 0.01 * e_model) << "v = " << v;
@@ -142,16 +142,16 @@ namespace {
 // the guard's recommended limit t_c / warn_divisor, computed with the same formulas.
 std::string guarded_pile(double dt_over_limit, const std::string &extra) {
   // impact speed the guard assumes: free fall over the box height (60 d), g = 1
-  csd::ContactInput in;
+  silo::ContactInput in;
   in.kn = 2e5;
   in.gamma_n = 158;
   in.v = std::sqrt(2.0 * 60.0);
   double tc = 1e300;
-  for (auto p : {csd::Partner::Grain, csd::Partner::FrozenGrain, csd::Partner::Wall}) {
+  for (auto p : {silo::Partner::Grain, silo::Partner::FrozenGrain, silo::Partner::Wall}) {
     in.partner = p;
-    tc = std::min(tc, csd::contact(in).contact_time);
+    tc = std::min(tc, silo::contact(in).contact_time);
   }
-  const double dt = dt_over_limit * tc / csd::kDtWarnDivisor;
+  const double dt = dt_over_limit * tc / silo::kDtWarnDivisor;
   return silo_header() + "group floor empty\nfix floor floor obstacle floor 0 0 type 2\n" +
          "lattice sq 0.8\nregion fill block 1 33 1 8 -0.5 0.5 units box\ncreate_atoms 1 region "
          "fill\n"

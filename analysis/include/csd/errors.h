@@ -2,6 +2,8 @@
 // (and line, where there is one), what is wrong, and what to do about it.
 #pragma once
 
+#include "silo/errors.h"
+
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -22,28 +24,10 @@ class ParseError : public std::runtime_error {
   std::size_t line_;
 };
 
-// An argument or option value that cannot be used (unknown shape name, negative stiffness...).
-class InputError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
-// Data that parse but cannot give the requested estimate (too few points, no outflow...).
-class AnalysisError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// A GSL routine reported an error status (see gsl_guard.h): the numbers given to it cannot be
-// handled (a stiff or singular problem, an iteration that did not converge).
-class NumericalError : public AnalysisError {
- public:
-  NumericalError(const std::string &message, int status);
-  int status() const { return status_; } // the GSL error code (gsl_errno.h)
-
- private:
-  int status_;
-};
+// InputError, AnalysisError and NumericalError (a GSL failure) are the core library's.
+using silo::AnalysisError;
+using silo::InputError;
+using silo::NumericalError;
 
 // An external program (gnuplot) is missing or failed.
 class ToolError : public std::runtime_error {

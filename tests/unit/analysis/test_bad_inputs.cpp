@@ -5,12 +5,12 @@
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
 #include "csd/dump.h"
-#include "csd/gsl_guard.h"
 #include "csd/run.h"
 #include "csd/series.h"
-#include "csd/stability.h"
 #include "csd/table.h"
 #include "helpers.h"
+#include "silo/contact.h"
+#include "silo/gsl_guard.h"
 
 #include <gsl/gsl_sf_gamma.h>
 #include <gtest/gtest.h>
@@ -175,14 +175,14 @@ TEST(BadInput, ConvergenceStepsAreLimited) {
 // gamma_n = 1e12 used to integrate for minutes; the cap refuses it and names the largest
 // accepted value, which itself still integrates.
 TEST(BadInput, StiffHertzDampingIsRefusedWithTheLimit) {
-  csd::ContactInput in;
+  silo::ContactInput in;
   in.gamma_n = 1e12;
-  expect_error<csd::InputError>([&] { csd::contact(in); },
+  expect_error<csd::InputError>([&] { silo::contact(in); },
                                 {"overdamps the Hertz contact", "lower --gamma-n below"});
   in.gamma_n = 0;
-  const csd::ContactResult undamped = csd::contact(in);
-  in.gamma_n = 0.99 * csd::kMaxHertzDamping / csd::hertz_damping_number(1.0, undamped);
-  const csd::ContactResult r = csd::contact(in);
+  const silo::ContactResult undamped = silo::contact(in);
+  in.gamma_n = 0.99 * silo::kMaxHertzDamping / silo::hertz_damping_number(1.0, undamped);
+  const silo::ContactResult r = silo::contact(in);
   EXPECT_LT(r.restitution, 1e-6); // as the cap's comment says: no rebound left
   EXPECT_GT(r.contact_time, r.contact_time_undamped);
 }
@@ -200,11 +200,11 @@ TEST(BadInput, GslErrorsBecomeTypedExceptionsAndTheHandlerIsRestored) {
   gsl_error_handler_t *const before = gsl_set_error_handler(&counting_handler);
   gsl_sf_result res;
   {
-    const csd::GslStatusScope scope;
+    const silo::GslStatusScope scope;
     const int status = gsl_sf_gamma_e(200.0, &res);
     EXPECT_EQ(status, GSL_EOVRFLW);
     try {
-      csd::check_gsl(status, "Gamma(200)", "use lngamma.");
+      silo::check_gsl(status, "Gamma(200)", "use lngamma.");
       ADD_FAILURE() << "no exception";
     } catch (const csd::NumericalError &e) {
       EXPECT_EQ(e.status(), GSL_EOVRFLW);

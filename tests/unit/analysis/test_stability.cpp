@@ -1,6 +1,6 @@
 // Contact time and restitution against analytic values and an independent integration.
 #include "csd/errors.h"
-#include "csd/stability.h"
+#include "silo/contact.h"
 
 #include <gtest/gtest.h>
 
@@ -36,12 +36,12 @@ template <class Force> Collision collide(double meff, double v, double dt, Force
 
 // Hooke: t_c = pi / sqrt(kn/meff - gamma^2/4), e = exp(-gamma t_c / 2), exactly.
 TEST(Stability, HookeIsExact) {
-  csd::ContactInput in;
-  in.model = csd::ContactModel::Hooke;
+  silo::ContactInput in;
+  in.model = silo::ContactModel::Hooke;
   in.kn = 2e5;
   in.gamma_n = 50;
   in.mass = M_PI / 6;
-  const auto r = csd::contact(in);
+  const auto r = silo::contact(in);
   const double meff = M_PI / 12;
   EXPECT_DOUBLE_EQ(r.meff, meff);
   EXPECT_NEAR(r.contact_time, M_PI / std::sqrt(2e5 / meff - 625.0), 1e-15);
@@ -63,18 +63,18 @@ TEST(Stability, HertzPrefactor) {
     const double s = (i + 0.5) / n, x = 1 - s * s;
     sum += 2 * s / std::sqrt(1 - std::pow(x, 2.5)) / n;
   }
-  EXPECT_NEAR(csd::hertz_contact_prefactor(), 2 * sum * std::pow(1.25, 0.4), 1e-6);
-  EXPECT_NEAR(csd::hertz_contact_prefactor(), 3.2180655, 1e-6);
+  EXPECT_NEAR(silo::hertz_contact_prefactor(), 2 * sum * std::pow(1.25, 0.4), 1e-6);
+  EXPECT_NEAR(silo::hertz_contact_prefactor(), 3.2180655, 1e-6);
 }
 
 TEST(Stability, HertzAgainstDirectIntegration) {
   for (double gamma : {0.0, 158.0, 2000.0}) {
-    csd::ContactInput in;
-    in.model = csd::ContactModel::Hertz;
+    silo::ContactInput in;
+    in.model = silo::ContactModel::Hertz;
     in.kn = 2e5;
     in.gamma_n = gamma;
     in.v = 3.0;
-    const auto r = csd::contact(in);
+    const auto r = silo::contact(in);
     const double meff = M_PI / 12, reff = 0.25;
     const auto c = collide(meff, 3.0, r.contact_time_undamped / 20000, [&](double d, double u) {
       return std::sqrt(reff * d) * (2e5 * d + meff * gamma * u);
@@ -88,11 +88,11 @@ TEST(Stability, HertzAgainstDirectIntegration) {
 }
 
 TEST(Stability, HertzUndampedFormula) {
-  csd::ContactInput in;
+  silo::ContactInput in;
   in.kn = 1e6;
   in.v = 2.0;
-  in.partner = csd::Partner::Wall; // meff = m, R_eff = R
-  const auto r = csd::contact(in);
+  in.partner = silo::Partner::Wall; // meff = m, R_eff = R
+  const auto r = silo::contact(in);
   const double K = 1e6 * std::sqrt(0.5), m = M_PI / 6;
   EXPECT_NEAR(r.delta_max, std::pow(5 * m * 4 / (4 * K), 0.4), 1e-15);
   EXPECT_NEAR(r.contact_time, 3.2180655 * std::pow(m * m / (K * K * 2), 0.2),
@@ -100,53 +100,54 @@ TEST(Stability, HertzUndampedFormula) {
 }
 
 TEST(Stability, Classification) {
-  csd::ContactInput in;
-  in.model = csd::ContactModel::Hooke;
+  silo::ContactInput in;
+  in.model = silo::ContactModel::Hooke;
   in.kn = 1e4;
-  const auto r = csd::contact(in);
-  EXPECT_EQ(csd::classify_dt(r, r.contact_time / 60), "ok");
-  EXPECT_EQ(csd::classify_dt(r, r.contact_time / 30), "warn");
-  EXPECT_EQ(csd::classify_dt(r, r.contact_time / 5), "fail");
+  const auto r = silo::contact(in);
+  EXPECT_EQ(silo::classify_dt(r, r.contact_time / 60), "ok");
+  EXPECT_EQ(silo::classify_dt(r, r.contact_time / 30), "warn");
+  EXPECT_EQ(silo::classify_dt(r, r.contact_time / 5), "fail");
   in.warn_divisor = 100;
-  EXPECT_DOUBLE_EQ(csd::contact(in).dt_max, r.contact_time / 100);
+  EXPECT_DOUBLE_EQ(silo::contact(in).dt_max, r.contact_time / 100);
 }
 
 // The dashpot's own limit: velocity Verlet on v' = -c v is stable for c dt < 2; with strong
 // damping it, not the contact time, bounds the time step.
 TEST(Stability, DampingLimit) {
-  csd::ContactInput in;
-  in.model = csd::ContactModel::Hooke;
+  silo::ContactInput in;
+  in.model = silo::ContactModel::Hooke;
   in.kn = 1e4;
   in.gamma_n = 50;
-  const auto hooke = csd::contact(in);
+  const auto hooke = silo::contact(in);
   EXPECT_DOUBLE_EQ(hooke.dt_damping, 2.0 / 50);
-  in.model = csd::ContactModel::Hertz;
+  in.model = silo::ContactModel::Hertz;
   in.kn = 2e8;
   in.gamma_n = 1e4;
   in.v = 1;
-  const auto hertz = csd::contact(in);
+  const auto hertz = silo::contact(in);
   EXPECT_DOUBLE_EQ(hertz.dt_damping, 2.0 / (1e4 * std::sqrt(hertz.reff * hertz.delta_max)));
   EXPECT_DOUBLE_EQ(hertz.dt_hard, // the contact time binds
-                   std::min(hertz.contact_time, hertz.contact_time_undamped) / csd::kDtFailDivisor);
+                   std::min(hertz.contact_time, hertz.contact_time_undamped) /
+                       silo::kDtFailDivisor);
   // very soft and heavily damped (damping number 60, below the cap of 100): the dashpot binds
   in.kn = 1e3;
   in.gamma_n = 3.3e3;
-  const auto soft = csd::contact(in);
+  const auto soft = silo::contact(in);
   EXPECT_DOUBLE_EQ(soft.dt_hard, soft.dt_damping);
-  EXPECT_DOUBLE_EQ(soft.dt_max, soft.dt_damping / csd::kDtWarnDivisor);
+  EXPECT_DOUBLE_EQ(soft.dt_max, soft.dt_damping / silo::kDtWarnDivisor);
 }
 
 TEST(Stability, BadInput) {
-  csd::ContactInput in;
-  in.model = csd::ContactModel::Hooke;
+  silo::ContactInput in;
+  in.model = silo::ContactModel::Hooke;
   in.kn = 100;
   in.gamma_n = 1000;
   try {
-    csd::contact(in);
+    silo::contact(in);
     FAIL();
   } catch (const csd::InputError &e) {
     EXPECT_NE(std::string(e.what()).find("overdamped"), std::string::npos);
   }
   in.kn = -1;
-  EXPECT_THROW(csd::contact(in), csd::InputError);
+  EXPECT_THROW(silo::contact(in), csd::InputError);
 }

@@ -1,6 +1,6 @@
 // Geometry of the frozen-grain structures: sizes are the envelope's bounding box, outlines have
 // no hole a grain could pass, polygons keep every grain inside, and bad sizes are refused.
-#include "shapes.h"
+#include "silo/shapes.h"
 
 #include <gtest/gtest.h>
 

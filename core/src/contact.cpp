@@ -1,7 +1,7 @@
-#include "csd/stability.h"
+#include "silo/contact.h"
 
-#include "csd/errors.h"
-#include "csd/gsl_guard.h"
+#include "silo/errors.h"
+#include "silo/gsl_guard.h"
 
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_sf_gamma.h>
@@ -12,7 +12,7 @@
 #include <memory>
 #include <sstream>
 
-namespace csd {
+namespace silo {
 
 namespace {
 
@@ -158,4 +158,4 @@ std::string classify_dt(const ContactResult &r, double dt) {
   return "ok";
 }
 
-} // namespace csd
+} // namespace silo

@@ -1,8 +1,8 @@
-#include "csd/gsl_guard.h"
+#include "silo/gsl_guard.h"
 
-#include "csd/errors.h"
+#include "silo/errors.h"
 
-namespace csd {
+namespace silo {
 
 void check_gsl(int status, const std::string &what, const std::string &advice) {
   if (status == GSL_SUCCESS) return;
@@ -11,4 +11,4 @@ void check_gsl(int status, const std::string &what, const std::string &advice) {
                        status);
 }
 
-} // namespace csd
+} // namespace silo

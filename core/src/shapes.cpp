@@ -2,7 +2,7 @@
    SiloCSD: grain centres of obstacles and of the silo floor (see shapes.h)
 ------------------------------------------------------------------------- */
 
-#include "shapes.h"
+#include "silo/shapes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace csd {
+namespace silo {
 
 // Turns GSL's error handler off for the lifetime of the object and puts back whatever handler
 // was set before (the caller's, e.g. a LAMMPS plugin's or GSL's default), so the library leaves
@@ -29,4 +29,4 @@ class GslStatusScope {
 // status is GSL_SUCCESS.
 void check_gsl(int status, const std::string &what, const std::string &advice);
 
-} // namespace csd
+} // namespace silo

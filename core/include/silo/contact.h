@@ -22,7 +22,7 @@
 
 #include <string>
 
-namespace csd {
+namespace silo {
 
 enum class ContactModel { Hooke, Hertz };
 enum class Partner { Grain, FrozenGrain, Wall };
@@ -83,4 +83,4 @@ std::string classify_dt(const ContactResult &r, double dt);
 // The Hertz prefactor 2 int_0^1 dx/sqrt(1 - x^(5/2)) (5/4)^(2/5) = 3.2180655.
 double hertz_contact_prefactor();
 
-} // namespace csd
+} // namespace silo
