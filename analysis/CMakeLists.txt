@@ -6,12 +6,6 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 
-# The contact formulas alone (GSL only): also linked into the LAMMPS plugin's stability guard.
-add_library(csd_contact STATIC src/stability.cpp src/errors.cpp src/gsl_guard.cpp)
-target_include_directories(csd_contact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csd_contact PUBLIC GSL::gsl)
-silo_warnings(csd_contact)
-
 # The scene's shapes (inputs/shapes.tsv) built into the library: csd needs no file at run time,
 # and editing the file reconfigures and rebuilds.
 set(SILO_SHAPES_FILE ${PROJECT_SOURCE_DIR}/inputs/shapes.tsv)
@@ -20,6 +14,7 @@ file(READ ${SILO_SHAPES_FILE} SILO_SHAPES_TSV)
 configure_file(src/shapes_data.cpp.in shapes_data.cpp @ONLY)
 
 add_library(csd STATIC
+  src/errors.cpp
   src/lines.cpp
   src/avetime.cpp
   src/dump.cpp
@@ -43,7 +38,7 @@ add_library(csd STATIC
   src/budget.cpp
   src/csdmodel.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(csd PUBLIC csd_contact GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
+target_link_libraries(csd PUBLIC silo_core GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen fmt::fmt)
 silo_warnings(csd)
 
