@@ -8,6 +8,7 @@
 #include "plot.h"
 #include "profile.h"
 #include "replicas.h"
+#include "report.h"
 #include "run.h"
 #include "shapes.h"
 #include "stability.h"
@@ -60,7 +61,8 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_exit, csdcli::cmd_exit),
         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
         add(app, csdcli::add_replicas, csdcli::cmd_replicas),
-        add(app, csdcli::add_shapes, csdcli::cmd_shapes)};
+        add(app, csdcli::add_shapes, csdcli::cmd_shapes),
+        add(app, csdcli::add_report, csdcli::cmd_report)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {
