@@ -2,6 +2,7 @@
 // A thin layer over the csd library: each subcommand's options and body are in its own file.
 #include "avalanches.h"
 #include "beverloo.h"
+#include "causes.h"
 #include "convergence.h"
 #include "exit.h"
 #include "fit.h"
@@ -61,6 +62,7 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_exit, csdcli::cmd_exit),
         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
         add(app, csdcli::add_replicas, csdcli::cmd_replicas),
+        add(app, csdcli::add_causes, csdcli::cmd_causes),
         add(app, csdcli::add_shapes, csdcli::cmd_shapes),
         add(app, csdcli::add_report, csdcli::cmd_report)};
     try {

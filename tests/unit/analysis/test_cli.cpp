@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <regex>
+#include <sstream>
 #include <sys/wait.h>
 
 using csdtest::data;
@@ -371,4 +372,33 @@ TEST(Cli, RunOnACutSeriesNamesTheCutLine) {
   }
   TempFile whole_lines(full.substr(0, full.find('\n', 120001) + 1));
   EXPECT_EQ(run_csd("run " + whole_lines.path() + " --shape circle --json").status, 0);
+}
+
+// csd causes: NAME=FILE specs, the CSV's rows, and a malformed spec refused with what to write.
+TEST(Cli, CausesFromVariantFiles) {
+  auto table = [](double c) {
+    std::string csv = "source,shape,W,L,seed,tmin,tmax,Q,Q_err,dFdt,dFdt_err\n";
+    for (double q : {8.0, 12.0, 20.0})
+      csv += "r" + std::to_string(int(q)) + ",bar8,6," + std::to_string(q) + ",1,0,50," +
+             std::to_string(q) + ",0.05," + std::to_string(-c * q * 0.5235987755982988) + ",0.2\n";
+    return csv;
+  };
+  TempFile a(table(0.3), ".csv"), b(table(0.36), ".csv");
+  const auto r = run_csd("causes default=" + a.path() + " wide=" + b.path() + " --csv");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto at = r.out.find("\nbar8,wide,6,3,");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::vector<std::string> cell;
+  std::istringstream line(r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1));
+  for (std::string c; std::getline(line, c, ',');)
+    cell.push_back(c);
+  ASSERT_EQ(cell.size(), 14u) << r.out;
+  EXPECT_NEAR(std::stod(cell[4]), 0.36, 1e-6); // csd (std::to_string keeps 6 decimals)
+  EXPECT_EQ(cell[6], "0.324");                 // bar8's simulation value in the paper
+  EXPECT_NEAR(std::stod(cell[9]), 0.30, 1e-6); // the default on the same seeds
+  EXPECT_EQ(cell[11], "seeds");
+  EXPECT_NEAR(std::stod(cell[12]), 0.06, 1e-6); // the shift
+  const auto bad = run_csd("causes default" + a.path(), true);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("is not NAME=FILE or NAME=FILE:BASE"), std::string::npos) << bad.out;
 }
