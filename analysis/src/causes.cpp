@@ -13,6 +13,7 @@
 #include <map>
 #include <ostream>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 namespace csd {
@@ -166,6 +167,35 @@ void write_causes_markdown(std::ostream &os, const std::vector<CauseRow> &rows) 
         std::isnan(r.base) ? "-"
                            : fmt::format("{:.3f} ± {:.3f} ({})", r.base, r.base_err, r.base_match),
         std::isnan(r.shift) ? "-" : fmt::format("{:+.3f} ± {:.3f}", r.shift, r.shift_err));
+}
+
+/* ---------------------------------------------------------------------- */
+Renderers cause_renderers(const std::vector<CauseRow> &rows) {
+  std::ostringstream table;
+  write_causes_markdown(table, rows);
+  auto value = [rows](const std::string &arg) {
+    std::istringstream in(arg);
+    std::string shape, variant, W, field, extra;
+    if (!(in >> shape >> variant >> W >> field) || (in >> extra))
+      throw InputError("@CAUSE " + arg + "@ needs four words: shape, variant, W (or all), field.");
+    for (const auto &r : rows) {
+      if (r.shape != shape || r.variant != variant ||
+          (r.W ? fmt::format("{:g}", *r.W) : "all") != W)
+        continue;
+      if (field == "csd") return fmt::format("{:.3f} ± {:.3f}", r.csd, r.csd_err);
+      if (field == "sigma" && !std::isnan(r.sigma)) return fmt::format("{:+.1f}", r.sigma);
+      if (field == "shift" && !std::isnan(r.shift))
+        return fmt::format("{:+.3f} ± {:.3f}", r.shift, r.shift_err);
+      if (field == "runs") return std::to_string(r.runs);
+      throw InputError("the causes row " + shape + " " + variant + " W = " + W + " has no " +
+                       field +
+                       " (csd, sigma, shift or runs; sigma needs a paper value, shift "
+                       "a base).");
+    }
+    throw InputError("the causes table has no row for " + shape + ", variant " + variant +
+                     ", W = " + W + ": run that variant or correct the template.");
+  };
+  return {{"CAUSES", [t = table.str()](const std::string &) { return t; }}, {"CAUSE", value}};
 }
 
 } // namespace csd

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "csd/csdfit.h"
+#include "csd/report.h"
 #include "csd/run.h"
 
 #include <iosfwd>
@@ -49,5 +50,10 @@ std::vector<CauseRow> cause_rows(const std::vector<VariantRuns> &variants, doubl
 void write_causes_csv(std::ostream &os, const std::vector<CauseRow> &rows);
 // The same rounded for a report: one table, shift and sigma with one decimal of sigma.
 void write_causes_markdown(std::ostream &os, const std::vector<CauseRow> &rows);
+
+// A report's placeholders from the rows: @CAUSES@ the Markdown table, and @CAUSE SHAPE VARIANT
+// W FIELD@ one value of one row (W a width in d or "all"; FIELD csd, sigma, shift or runs: "0.410
+// ± 0.006", "+3.0", "-0.038 ± 0.011", "24"). A row or field that is not there throws InputError.
+Renderers cause_renderers(const std::vector<CauseRow> &rows);
 
 } // namespace csd

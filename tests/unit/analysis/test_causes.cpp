@@ -102,3 +102,18 @@ TEST(Causes, Csv) {
   EXPECT_NE(t.find(",0.361,"), std::string::npos) << t;
   EXPECT_NE(t.find(",,,,,\n"), std::string::npos) << t; // no base: five empty cells
 }
+
+// The report's placeholders: one value of one row, and a missing row named.
+TEST(Causes, Renderers) {
+  csd::VariantRuns def{"default", "", {run(6, 3, 1, 20, 0.30), run(6, 6, 2, 24, 0.30)}};
+  csd::VariantRuns stiff{"stiff", "default", {run(6, 3, 1, 18, 0.33), run(6, 6, 2, 22, 0.33)}};
+  const auto r = csd::cause_renderers(csd::cause_rows({def, stiff}));
+  EXPECT_EQ(r.at("CAUSE")("circle stiff 6 runs"), "2");
+  EXPECT_EQ(r.at("CAUSE")("circle stiff 6 shift").rfind("+0.030 ± 0.", 0), 0u);
+  EXPECT_EQ(r.at("CAUSE")("circle default 6 csd").rfind("0.300 ± 0.", 0), 0u);
+  EXPECT_NE(r.at("CAUSES")("").find("| circle | stiff | 6 | 2 | 0.330 ±"), std::string::npos);
+  expect_error<csd::InputError>([&] { r.at("CAUSE")("circle stiff 4 csd"); },
+                                {"no row for circle, variant stiff, W = 4"});
+  expect_error<csd::InputError>([&] { r.at("CAUSE")("circle default 6 shift"); }, {"has no shift"});
+  expect_error<csd::InputError>([&] { r.at("CAUSE")("circle default"); }, {"four words"});
+}
