@@ -12,6 +12,11 @@ set(SILO_SHAPES_FILE ${PROJECT_SOURCE_DIR}/inputs/shapes.tsv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_SHAPES_FILE})
 file(READ ${SILO_SHAPES_FILE} SILO_SHAPES_TSV)
 configure_file(src/shapes_data.cpp.in shapes_data.cpp @ONLY)
+# The same for the scene's thresholds (inputs/thresholds.tsv).
+set(SILO_THRESHOLDS_FILE ${PROJECT_SOURCE_DIR}/inputs/thresholds.tsv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_THRESHOLDS_FILE})
+file(READ ${SILO_THRESHOLDS_FILE} SILO_THRESHOLDS_TSV)
+configure_file(src/thresholds_data.cpp.in thresholds_data.cpp @ONLY)
 
 add_library(csd STATIC
   src/errors.cpp
@@ -26,6 +31,8 @@ add_library(csd STATIC
   src/run.cpp
   src/shapes.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/shapes_data.cpp
+  src/thresholds.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/thresholds_data.cpp
   src/csdfit.cpp
   src/table.cpp
   src/plot.cpp

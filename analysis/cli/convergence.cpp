@@ -75,7 +75,7 @@ int cmd_convergence(const ConvergenceOptions &opt) {
   for (std::size_t i = 0; i < a.files.size(); ++i) {
     const auto &file = a.files[i];
     const Loaded in = load(a, file);
-    const csd::Window w = csd::find_window(in.series, a.window);
+    const csd::Window w = csd::find_window(in.series, a.window, in.meta.ngrains);
     std::optional<double> wpt;
     if (!logs.empty()) {
       const auto log = csd::read_log(logs.size() == 1 ? logs[0] : logs[i]);

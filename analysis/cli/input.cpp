@@ -58,6 +58,7 @@ csd::RunMeta scene_of(const InputOptions &a, const std::string &file, const std:
   take(a.W_opt, "W", m.W, a.meta.W, in_title.W);
   take(a.L_opt, "L", m.L, a.meta.L, in_title.L);
   take(a.seed_opt, "seed", m.seed, a.meta.seed, in_title.seed);
+  take(a.ngrains_opt, "ngrains", m.ngrains, a.meta.ngrains, in_title.ngrains);
   if (m.shape == csd::kUnknownShape)
     std::cerr << "csd: warning: " << file
               << ": no shape: the series' title names none (no 'shape=') and --shape was not "

@@ -134,9 +134,15 @@ void add_input_options(CLI::App *app, InputOptions &a) {
       ->check(kFinite);
   app->add_option("--row", a.row, "vector-mode ave/time files: use this 1-based row");
   app->add_option("--clog-time", a.window.clog_time,
-                  "no outflow for this long (time unit) ends the window as a clog")
+                  "no outflow for this long (time unit) ends the window: a clog or an empty "
+                  "silo (inputs/thresholds.tsv)")
       ->capture_default_str()
       ->check(kPositive);
+  app->add_option("--empty-frac", a.window.empty_frac,
+                  "an outflow stopped with more than this fraction of --ngrains left is a clog, "
+                  "else the silo ran empty (inputs/thresholds.tsv)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app->add_option("--surface", a.series.surface,
                   "free-surface height column (height above the obstacle's top), used when "
                   "present; 'none' ignores it")
@@ -179,6 +185,11 @@ void add_input_options(CLI::App *app, InputOptions &a) {
   a.L_opt = app->add_option("--L", a.meta.L, "exit plane to obstacle bottom (d; default: title)")
                 ->check(kNonNegative);
   a.seed_opt = app->add_option("--seed", a.meta.seed, "seed of the run (default: title)");
+  a.ngrains_opt = app->add_option("--ngrains", a.meta.ngrains,
+                                  "grains poured into the silo: a stall with more than "
+                                  "empty_frac of them left is a clog (default: title, else "
+                                  "unknown: no run is taken as clogged)")
+                      ->check(kPositive);
   app->add_flag("-q,--quiet", a.quiet, "no progress lines on stderr");
 }
 

@@ -70,7 +70,8 @@ struct InputOptions {
   std::size_t row = 0;
   // the scene as given; each one left out comes from the series' title (in.silo writes it)
   csd::RunMeta meta;
-  CLI::Option *shape_opt = nullptr, *W_opt = nullptr, *L_opt = nullptr, *seed_opt = nullptr;
+  CLI::Option *shape_opt = nullptr, *W_opt = nullptr, *L_opt = nullptr, *seed_opt = nullptr,
+              *ngrains_opt = nullptr;
   bool quiet = false;
 };
 void add_input_options(CLI::App *app, InputOptions &a);

@@ -9,7 +9,7 @@ namespace csdcli {
 
 struct ShapesOptions {
   std::string format = "list"; // list: the names; lammps: in.silo's shape table
-  std::string in_silo;         // an in.silo whose shape table is replaced ("" = none)
+  std::string in_silo;         // an in.silo whose shape table and thresholds are replaced
   std::string out;             // "" = stdout
 };
 

@@ -52,6 +52,10 @@ RunMeta meta_from_title(const std::string &title, RunMeta m) {
       if (!number || x != std::floor(x) || std::fabs(x) > 9e18) throw bad("an integer");
       m.seed = static_cast<long>(x);
     }
+    if (key == "ngrains") {
+      if (!number || x != std::floor(x) || x < 1 || x > 9e18) throw bad("an integer >= 1");
+      m.ngrains = static_cast<long>(x);
+    }
   }
   try {
     check_shape(m.shape);
@@ -116,7 +120,7 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
 
 RunResult analyse_run(const Series &s, const WindowOptions &wopt, const RunMeta &meta) {
   check_shape(meta.shape);
-  return analyse_span(s, find_window(s, wopt), meta);
+  return analyse_span(s, find_window(s, wopt, meta.ngrains), meta);
 }
 
 } // namespace csd

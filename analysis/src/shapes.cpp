@@ -29,17 +29,6 @@ constexpr const char *kBegin =
     "lines ----";
 constexpr const char *kEnd = "# ---- end of the generated shape table ----";
 
-std::vector<std::string> split_tabs(const std::string &line) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  for (;;) {
-    const auto tab = line.find('\t', from);
-    out.push_back(line.substr(from, tab - from));
-    if (tab == std::string::npos) return out;
-    from = tab + 1;
-  }
-}
-
 // A value of in.silo's shape table goes inside LAMMPS quotes and is one word there.
 bool lammps_word(const std::string &s) {
   return !s.empty() && s.find_first_of(" \t\r'\"") == std::string::npos;
@@ -74,6 +63,17 @@ std::pair<std::vector<std::string>, std::vector<std::string>> names_by_paper(con
 }
 
 } // namespace
+
+std::vector<std::string> split_tabs(const std::string &line) {
+  std::vector<std::string> out;
+  std::size_t from = 0;
+  for (;;) {
+    const auto tab = line.find('\t', from);
+    out.push_back(line.substr(from, tab - from));
+    if (tab == std::string::npos) return out;
+    from = tab + 1;
+  }
+}
 
 const Shape *ShapeTable::find(const std::string &name) const {
   const auto it =
@@ -201,22 +201,26 @@ std::string shapes_lammps(const ShapeTable &t) {
 
 std::string splice_lammps(const std::string &in_silo, const ShapeTable &t,
                           const std::string &path) {
+  return splice_block(in_silo, kBegin, kEnd, shapes_lammps(t), "shape table", path);
+}
+
+std::string splice_block(const std::string &text, const std::string &begin, const std::string &end,
+                         const std::string &block, const std::string &what,
+                         const std::string &path) {
   const auto line_at = [&](const std::string &marker, std::size_t from) {
-    for (auto at = in_silo.find(marker, from); at != std::string::npos;
-         at = in_silo.find(marker, at + 1))
-      if ((at == 0 || in_silo[at - 1] == '\n') &&
-          (at + std::string(marker).size() == in_silo.size() ||
-           in_silo[at + std::string(marker).size()] == '\n'))
+    for (auto at = text.find(marker, from); at != std::string::npos; at = text.find(marker, at + 1))
+      if ((at == 0 || text[at - 1] == '\n') &&
+          (at + marker.size() == text.size() || text[at + marker.size()] == '\n'))
         return at;
     return std::string::npos;
   };
-  const auto begin = line_at(kBegin, 0);
-  const auto end = begin == std::string::npos ? begin : line_at(kEnd, begin);
-  if (end == std::string::npos)
-    throw InputError(path + " has no generated shape table (the line " + quote_text(kBegin, 200) +
-                     " and, after it, the line " + quote_text(kEnd) + ").");
-  const auto after = std::min(in_silo.size(), end + std::string(kEnd).size() + 1);
-  return in_silo.substr(0, begin) + shapes_lammps(t) + in_silo.substr(after);
+  const auto first = line_at(begin, 0);
+  const auto last = first == std::string::npos ? first : line_at(end, first);
+  if (last == std::string::npos)
+    throw InputError(path + " has no generated " + what + " (the line " + quote_text(begin, 200) +
+                     " and, after it, the line " + quote_text(end) + ").");
+  const auto after = std::min(text.size(), last + end.size() + 1);
+  return text.substr(0, first) + block + text.substr(after);
 }
 
 } // namespace csd

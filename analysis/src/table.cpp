@@ -94,18 +94,20 @@ std::string fmt(double v, int prec = 6) {
   return o.str();
 }
 
-const char *kRunColumns[] = {"source",    "shape",    "W",
-                             "L",         "seed",     "tmin",
-                             "tmax",      "n",        "mass_per_grain",
-                             "Q",         "Q_err",    "Q_err_ols",
-                             "r_M",       "Q_mass",   "Q_mass_err",
-                             "dFdt",      "dFdt_err", "dFdt_err_ols",
-                             "r_F",       "tau_F",    "has_force",
-                             "reliable",  "clogged",  "start_reason",
-                             "end_reason"};
+// The columns of `csd run --csv`; ngrains last (added later), so that scripts reading the table
+// by column number keep working.
+const char *kRunColumns[] = {"source",     "shape",    "W",
+                             "L",          "seed",     "tmin",
+                             "tmax",       "n",        "mass_per_grain",
+                             "Q",          "Q_err",    "Q_err_ols",
+                             "r_M",        "Q_mass",   "Q_mass_err",
+                             "dFdt",       "dFdt_err", "dFdt_err_ols",
+                             "r_F",        "tau_F",    "has_force",
+                             "reliable",   "clogged",  "start_reason",
+                             "end_reason", "ngrains"};
 
-// An integer field (seed, n) of a run record, 0 when absent; a JSON number of any kind is read
-// as a double first, since converting one beyond the integer's range would be undefined.
+// An integer field (seed, ngrains, n) of a run record, 0 when absent; a JSON number of any kind
+// is read as a double first, since converting one beyond the integer's range would be undefined.
 double integer_field(const json &j, const char *key, double lowest, const std::string &path) {
   const double v = j.value(key, 0.0);
   if (v != std::floor(v) || v < lowest || v > kMaxCount)
@@ -123,6 +125,7 @@ RunRow row_from_json(const json &j, const std::string &path) {
     r.meta.W = j.value("W", 0.0);
     r.meta.L = j.value("L", 0.0);
     r.meta.seed = static_cast<long>(integer_field(j, "seed", -kMaxCount, path));
+    r.meta.ngrains = static_cast<long>(integer_field(j, "ngrains", 0, path));
     if (j.value("units", std::string("reduced")) != "reduced")
       throw ParseError(path, 0,
                        "this result is in SI units; `csd fit` needs the reduced-unit "
@@ -182,6 +185,7 @@ json run_json(const RunRow &r, const Units &u) {
   j["W"] = r.meta.W * u.length();
   j["L"] = r.meta.L * u.length();
   j["seed"] = r.meta.seed;
+  j["ngrains"] = r.meta.ngrains;
   j["units"] = u.si ? "SI" : "reduced";
   j["tmin"] = r.tmin * tt;
   j["tmax"] = r.tmax * tt;
@@ -225,9 +229,9 @@ void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Uni
   bool first = true;
   for (const char *c : kRunColumns) {
     const std::string name = c;
-    const bool unit = name != "source" && name != "shape" && name != "seed" && name != "n" &&
-                      name.rfind("r_", 0) != 0 && name != "tau_F" && name != "has_force" &&
-                      name != "reliable" && name != "clogged" &&
+    const bool unit = name != "source" && name != "shape" && name != "seed" && name != "ngrains" &&
+                      name != "n" && name.rfind("r_", 0) != 0 && name != "tau_F" &&
+                      name != "has_force" && name != "reliable" && name != "clogged" &&
                       name.find("reason") == std::string::npos;
     os << (first ? "" : ",") << name << (u.si && unit ? "_SI" : "");
     first = false;
@@ -324,7 +328,7 @@ std::vector<RunRow> read_runs(const std::string &path) {
         }
       } else if (k == "has_force" || k == "reliable" || k == "clogged") {
         j[k] = f[i] == "1";
-      } else if (k == "seed" || k == "n") {
+      } else if (k == "seed" || k == "ngrains" || k == "n") {
         j[k] = parse_integer(f[i], path, lineno, i + 1);
       } else {
         j[k] = parse_number(f[i], path, lineno, i + 1);

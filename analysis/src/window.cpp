@@ -196,7 +196,7 @@ std::size_t flow_end(const Series &s, std::size_t b, std::size_t e, const Window
 
 } // namespace
 
-Window find_window(const Series &s, const WindowOptions &opt) {
+Window find_window(const Series &s, const WindowOptions &opt, long ngrains) {
   Window w;
   const std::size_t n = s.t.size();
   w.begin = opt.tmin ? lower(s.t, *opt.tmin) : 0;
@@ -222,9 +222,20 @@ Window find_window(const Series &s, const WindowOptions &opt) {
     const std::size_t e = clog_end(s, w.begin, w.end, opt.clog_time, since);
     if (e < w.end) {
       w.end = e;
-      w.clogged = true;
-      w.end_reason =
-          "clog or empty silo: no outflow for " + num(opt.clog_time) + " after t = " + num(since);
+      const std::string stall = "no outflow for " + num(opt.clog_time) + " after t = " + num(since);
+      const double left = static_cast<double>(ngrains) - s.grains[e - 1];
+      const double limit = opt.empty_frac * static_cast<double>(ngrains);
+      w.clogged = ngrains > 0 && left > limit;
+      if (ngrains <= 0)
+        w.end_reason = "clog or empty silo (the grain count is unknown: the title has no "
+                       "ngrains and --ngrains was not given): " +
+                       stall;
+      else if (w.clogged)
+        w.end_reason = "clog: " + stall + ", " + num(left) + " grains left";
+      else
+        w.end_reason = "the silo ran empty: " + stall + ", " + num(left) +
+                       " grains left (at most " + num(opt.empty_frac) + " of " +
+                       std::to_string(ngrains) + ")";
     }
   }
   const bool measured = !s.surface.empty();

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The scene's shapes are defined once, in inputs/shapes.tsv, and a shape added there appears
 in in.silo, csd and the scene tests. Checks:
-  - in.silo's shape table is what `csd shapes --in-silo` generates from inputs/shapes.tsv (else:
-    edit shapes.tsv, then `csd shapes --in-silo inputs/in.silo -o inputs/in.silo`);
+  - in.silo's shape table and thresholds are what `csd shapes --in-silo` generates from
+    inputs/shapes.tsv and inputs/thresholds.tsv (else: edit those, then
+    `csd shapes --in-silo inputs/in.silo -o inputs/in.silo`);
   - `csd shapes` lists the names of common.SHAPES (both read the file), in its order;
   - a fixture shapes file with one shape more (disc6: style circle, 6 d) as $SILO_SHAPES:
     `csd shapes` lists it, `csd run --shape disc6` accepts it (and refuses it without the
@@ -37,7 +38,8 @@ def main():
 
     r = run([CSD, "shapes", "--in-silo", IN_SILO], cwd=root)
     c.check(r.returncode == 0 and r.stdout == open(IN_SILO).read(),
-            "in.silo's shape table is generated from inputs/shapes.tsv (rerun "
+            "in.silo's shape table and thresholds are generated from inputs/shapes.tsv and "
+            "inputs/thresholds.tsv (rerun "
             f"csd shapes --in-silo inputs/in.silo -o inputs/in.silo) {r.stderr.strip()}")
     r = run([CSD, "shapes"], cwd=root)
     c.check(r.stdout.split() == list(SHAPES),

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "csd/run.h"
+#include "csd/thresholds.h"
 
 #include <optional>
 #include <string>
@@ -59,7 +60,8 @@ struct ShapeFit {
 // such windows gave |dF/dt| 5-10 times the steady value with small-looking errors. They are left
 // out and listed, not silently weighted.
 struct FitSelection {
-  double min_window_grains = 200; // Q (grains per time unit) * window length, at least
+  // Q (grains per time unit) * window length, at least (inputs/thresholds.tsv)
+  double min_window_grains = thresholds().min_window_grains;
 };
 
 // Groups runs by shape (runs without a force or with shape "none" are skipped; those of shape

@@ -23,6 +23,7 @@ struct RunMeta {
   double W = 0; // exit width, d
   double L = 0; // exit plane to the obstacle's lowest point, d
   long seed = 0;
+  long ngrains = 0; // grains poured into the silo (in.silo's ngrains), 0 = unknown
 };
 
 struct RunResult {
@@ -67,9 +68,9 @@ void check_shape(const std::string &shape);
 std::optional<double> bar_width(const std::string &shape);
 
 // The scene a series file names in its title: inputs/in.silo writes "SiloCSD scene shape=...
-// W=... L=... seed=..." into the first header line of its fix ave/time file. Fields the title
-// lacks keep `fallback`'s; a title without "SiloCSD scene" returns `fallback` unchanged. Throws
-// InputError for a field that does not parse (naming the title).
+// W=... L=... seed=... ngrains=..." into the first header line of its fix ave/time file. Fields the
+// title lacks keep `fallback`'s; a title without "SiloCSD scene" returns `fallback` unchanged.
+// Throws InputError for a field that does not parse (naming the title).
 RunMeta meta_from_title(const std::string &title, RunMeta fallback);
 
 RunResult analyse_run(const Series &s, const WindowOptions &wopt, const RunMeta &meta);

@@ -5,11 +5,13 @@
 //    first of two consecutive bins whose rate is within startup_sigma Poisson standard
 //    deviations of the median rate.
 //  - end: the earliest of (a) a clog or an empty silo: the last outflow before clog_time passes
-//    without any; (b) the free surface of the pile, measured at the obstacle's centre line
-//    (Series::surface), coming down to surface_stop above the obstacle's top, where the paper's
-//    linear decrease of the load ends; (c) the outflow slowing to below break_ratio of its rate
-//    as the silo empties: a broken-line fit of the count, y = a + b t + c max(0, t - t_b),
-//    accepted when c is break_sigma standard errors from zero (autocorrelation-inflated).
+//    without any (a clog when more than empty_frac of the run's grains are still in the silo,
+//    else the silo ran empty; neither when the grain count is unknown); (b) the free surface of the
+//    pile, measured at the obstacle's centre line (Series::surface), coming down to surface_stop
+//    above the obstacle's top, where the paper's linear decrease of the load ends; (c) the outflow
+//    slowing to below break_ratio of its rate as the silo empties: a broken-line fit of the count,
+//    y = a + b t + c max(0, t - t_b), accepted when c is break_sigma standard errors from zero
+//    (autocorrelation-inflated).
 //  - The same broken-line fit of F(t) is a diagnostic only (Window::diagnostic names the time
 //    and the significance of a bend inside the window). A series without the surface height
 //    (written before in.silo measured it) falls back to it as the rule for the start of the
@@ -17,6 +19,7 @@
 #pragma once
 
 #include "csd/series.h"
+#include "csd/thresholds.h"
 
 #include <optional>
 #include <string>
@@ -25,8 +28,11 @@ namespace csd {
 
 struct WindowOptions {
   std::optional<double> tmin, tmax; // user's window (time unit of the input); skips detection
-  double clog_time = 5.0;           // no outflow this long = clog (5 sqrt(d/g) in reduced units)
-  double min_grains_per_bin = 25;   // start-up detection: Poisson error per bin ~ 20 %
+  // no outflow this long ends the window (time unit; inputs/thresholds.tsv: sqrt(d/g))
+  double clog_time = thresholds().clog_time;
+  // a stall with more than this fraction of the grains left is a clog, else the silo ran empty
+  double empty_frac = thresholds().empty_frac;
+  double min_grains_per_bin = 25; // start-up detection: Poisson error per bin ~ 20 %
   double startup_sigma = 3;
   bool detect_break = true;
   double break_ratio = 0.5;
@@ -42,10 +48,11 @@ struct Window {
   std::size_t begin = 0, end = 0; // index range [begin, end) into the series
   std::string start_reason, end_reason;
   std::string diagnostic; // a bend of F(t) inside the window (time, significance), or empty
-  bool clogged = false;
+  bool clogged = false;   // the outflow stopped with more than empty_frac of the grains left
 };
 
-// Throws AnalysisError when the window holds no outflow or fewer than 3 points.
-Window find_window(const Series &s, const WindowOptions &opt);
+// ngrains: the grains in the silo at the opening (RunMeta::ngrains), 0 = unknown. Throws
+// AnalysisError when the window holds no outflow or fewer than 3 points.
+Window find_window(const Series &s, const WindowOptions &opt, long ngrains);
 
 } // namespace csd

@@ -17,6 +17,7 @@ add_executable(csd_tests
   test_coverage.cpp
   test_stream.cpp
   test_shape_table.cpp
+  test_thresholds.cpp
   test_report.cpp
   test_causes.cpp)
 target_link_libraries(csd_tests PRIVATE csd GTest::gtest GTest::gtest_main)

@@ -161,11 +161,17 @@ TEST(BadInput, TitleWithoutShapeIsUnknownNotNone) {
   expect_error<csd::InputError>(
       [&] { csd::meta_from_title("SiloCSD scene shape=circle W=6abc", {}); },
       {"W=6abc", "not a length"});
+  EXPECT_EQ(m.ngrains, 0) << "a title without ngrains leaves the count unknown";
+  EXPECT_EQ(csd::meta_from_title("SiloCSD scene shape=circle W=6 ngrains=1900 kn=2e5", {}).ngrains,
+            1900);
+  expect_error<csd::InputError>(
+      [&] { csd::meta_from_title("SiloCSD scene shape=circle ngrains=0", {}); },
+      {"ngrains=0", "not an integer >= 1", "--ngrains"});
 }
 
 TEST(BadInput, ConvergenceStepsAreLimited) {
   const auto s = series_of(data("series.txt"));
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 0);
   expect_error<csd::InputError>(
       [&] { csd::convergence(s, w, {}, csd::kMaxSpans + 1, std::nullopt); },
       {"--steps must be 1 to 100, not 101"});

@@ -157,6 +157,8 @@ TEST(Cli, SceneComesFromTheSeriesTitle) {
   EXPECT_EQ(j["W"].get<double>(), 4.0);
   EXPECT_EQ(j["L"].get<double>(), 3.2);
   EXPECT_EQ(j["seed"].get<long>(), 7);
+  EXPECT_EQ(j["ngrains"].get<long>(), 1900);
+  EXPECT_FALSE(j["clogged"].get<bool>()); // the outflow never stops
   const auto w = run_csd("run " + tf.path() + " --L 5 --json", true);
   ASSERT_EQ(w.status, 0) << w.out;
   EXPECT_NE(w.out.find("--L 5 differs from the file's title (L=3.2); using --L"), std::string::npos)

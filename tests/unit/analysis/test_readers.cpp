@@ -199,7 +199,7 @@ TEST(Series, NoTimeColumnWithoutDt) {
 TEST(Window, NoOutflowIsAnError) {
   TempFile tf(std::string(kHeader) + "0 0 7 0 0 -9\n10 1 7 0 0 -9\n20 2 7 0 0 -9\n30 3 7 0 0 -9\n");
   const auto s = csd::make_series(csd::merge_blocks(csd::read_avetime(tf.path())), {}, tf.path());
-  expect_error<csd::AnalysisError>([&] { csd::find_window(s, {}); },
+  expect_error<csd::AnalysisError>([&] { csd::find_window(s, {}, 0); },
                                    {tf.path(), "no grain flows out", "--count"});
 }
 

@@ -16,7 +16,7 @@ namespace {
 csd::RunRow sample(const char *shape, double W, double L, double Q, double dfdt) {
   csd::RunRow r;
   r.source = std::string("runs/") + shape + ",1"; // a comma forces CSV quoting
-  r.meta = {shape, W, L, 3};
+  r.meta = {shape, W, L, 3, 1900};
   r.tmin = 5;
   r.tmax = 55.5;
   r.n = 1000;
@@ -28,7 +28,8 @@ csd::RunRow sample(const char *shape, double W, double L, double Q, double dfdt)
   r.dFdt_err = 0.2 * dfdt;
   r.dFdt_err_ols = 0.02 * dfdt;
   r.r_F = -0.7;
-  r.end_reason = "clog or empty silo: no outflow";
+  r.end_reason = "clog: no outflow for 5 after t = 55.5, 1300 grains left";
+  r.clogged = true;
   return r;
 }
 } // namespace
@@ -45,6 +46,8 @@ TEST(Table, CsvRoundTrip) {
   EXPECT_EQ(back[0].meta.shape, "circle");
   EXPECT_EQ(back[0].meta.W, 6);
   EXPECT_EQ(back[0].meta.seed, 3);
+  EXPECT_EQ(back[0].meta.ngrains, 1900);
+  EXPECT_TRUE(back[0].clogged);
   EXPECT_NEAR(back[0].dFdt, -3.7, 1e-9);
   EXPECT_NEAR(back[0].dFdt_err, 0.74, 1e-9);
   EXPECT_NEAR(back[0].Q_mass(), 20 * csd::kGrainMass, 1e-9);

@@ -37,20 +37,43 @@ csd::Series discharge(double q, double ramp, double t_clog, double k, double t_f
 
 TEST(Window, DropsStartupAndStopsAtClog) {
   const auto s = discharge(10, 5, 60, 2, 1e9, 0.5, 1);
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 1900);
   // Bins hold >= 25 grains (2.5 time units at Q = 10): the start is found to within a bin.
   EXPECT_GT(w.tmin, 2.5);
   EXPECT_LT(w.tmin, 7.5);
+  // 575 of 1900 grains out: 1325 left, more than 0.25 of them
   EXPECT_TRUE(w.clogged);
+  EXPECT_EQ(w.end_reason.rfind("clog: no outflow for 5 after t = 59.", 0), 0u) << w.end_reason;
+  EXPECT_NE(w.end_reason.find(", 1325 grains left"), std::string::npos) << w.end_reason;
   // The last grain leaves just before t = 60.
   EXPECT_NEAR(w.tmax, 60, 0.2);
   const auto r = csd::analyse_span(s, w, {});
   EXPECT_NEAR(r.flow.slope, 10, 0.05); // floor() of the count: +-1 grain over 50 time units
 }
 
+// The same stall with few grains left is the silo running empty, not a clog; with the count
+// unknown (a title without ngrains) it is neither.
+TEST(Window, AStallWithFewGrainsLeftIsAnEmptySilo) {
+  const auto s = discharge(10, 5, 60, 2, 1e9, 0.5, 1);
+  const auto empty = csd::find_window(s, {}, 700); // 125 left, at most 175
+  EXPECT_FALSE(empty.clogged);
+  EXPECT_EQ(empty.end_reason.rfind("the silo ran empty: no outflow for 5 after t = 59.", 0), 0u)
+      << empty.end_reason;
+  EXPECT_NE(empty.end_reason.find(", 125 grains left (at most 0.25 of 700)"), std::string::npos)
+      << empty.end_reason;
+  const auto unknown = csd::find_window(s, {}, 0);
+  EXPECT_FALSE(unknown.clogged);
+  EXPECT_NE(unknown.end_reason.find("the grain count is unknown"), std::string::npos)
+      << unknown.end_reason;
+  EXPECT_EQ(unknown.tmax, empty.tmax);
+  csd::WindowOptions o;
+  o.empty_frac = 0.1; // 125 left of 700 is more than 70: a clog
+  EXPECT_TRUE(csd::find_window(s, o, 700).clogged);
+}
+
 TEST(Window, EndsWhereTheLoadStopsDecreasing) {
   const auto s = discharge(10, 2, 1e9, 2, 70, 0.5, 2);
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 0);
   EXPECT_FALSE(w.clogged);
   EXPECT_NEAR(w.tmax, 70, 1.0);
   EXPECT_NE(w.end_reason.find("stops being linear"), std::string::npos);
@@ -66,7 +89,7 @@ TEST(Window, MeasuredSurfaceEndsTheWindow) {
   auto s = discharge(10, 2, 1e9, 2, 60, 0.5, 2);
   for (double t : s.t)
     s.surface.push_back(40 - 0.5 * t);
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 0);
   // the first sample at or below the stop height ends it: within one output interval (0.05; the
   // synthetic times accumulate round-off)
   EXPECT_NEAR(w.tmax, 76, 0.05 + 1e-9);
@@ -74,11 +97,11 @@ TEST(Window, MeasuredSurfaceEndsTheWindow) {
   EXPECT_NE(w.diagnostic.find("F(t) bends at t = 6"), std::string::npos) << w.diagnostic;
   csd::WindowOptions o;
   o.surface_stop = 10; // 40 - 0.5 t = 10 at t = 60
-  EXPECT_NEAR(csd::find_window(s, o).tmax, 60, 0.05 + 1e-9);
+  EXPECT_NEAR(csd::find_window(s, o, 0).tmax, 60, 0.05 + 1e-9);
   // a straight load: no bend to report
   auto straight = discharge(10, 2, 1e9, 2, 1e9, 0.5, 3);
   straight.surface = s.surface;
-  EXPECT_EQ(csd::find_window(straight, {}).diagnostic, "");
+  EXPECT_EQ(csd::find_window(straight, {}, 0).diagnostic, "");
 }
 
 // A load that stays level for 20 time units after the opening, then falls: the window still
@@ -89,7 +112,7 @@ TEST(Window, LoadStartUpIsNamedNotCut) {
     s.F[i] = -2 * std::max(0.0, s.t[i] - 20) + (s.F[i] + 2 * s.t[i]); // same noise, level start
     s.surface.push_back(60 - 0.5 * s.t[i]);
   }
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 0);
   EXPECT_LT(w.tmin, 5.0);
   EXPECT_NE(w.diagnostic.find("starts to fall linearly only at t = "), std::string::npos)
       << w.diagnostic;
@@ -99,7 +122,7 @@ TEST(Window, LoadStartUpIsNamedNotCut) {
 
 TEST(Window, StraightLoadIsNotCut) {
   const auto s = discharge(10, 2, 1e9, 2, 1e9, 0.5, 3);
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 0);
   EXPECT_EQ(w.end, s.t.size());
   EXPECT_EQ(w.end_reason, "end of the data");
 }
@@ -109,7 +132,7 @@ TEST(Window, UserWindowWins) {
   csd::WindowOptions o;
   o.tmin = 20;
   o.tmax = 80; // beyond the clog: the user's choice is kept
-  const auto w = csd::find_window(s, o);
+  const auto w = csd::find_window(s, o, 0);
   EXPECT_NEAR(w.tmin, 20, 1e-9);
   EXPECT_NEAR(w.tmax, 80, 1e-9);
   EXPECT_FALSE(w.clogged);
@@ -120,7 +143,7 @@ TEST(Window, EmptyUserWindow) {
   csd::WindowOptions o;
   o.tmin = 200;
   try {
-    csd::find_window(s, o);
+    csd::find_window(s, o, 0);
     FAIL();
   } catch (const csd::AnalysisError &e) {
     EXPECT_NE(std::string(e.what()).find("fewer than the 3"), std::string::npos) << e.what();
@@ -132,7 +155,7 @@ TEST(Window, ClogBeforeAnyWindowHasNoOutflow) {
   csd::WindowOptions o;
   o.tmin = 30;
   try {
-    csd::find_window(s, o);
+    csd::find_window(s, o, 0);
     FAIL();
   } catch (const csd::AnalysisError &e) {
     EXPECT_NE(std::string(e.what()).find("no grain flows out"), std::string::npos) << e.what();
@@ -157,12 +180,12 @@ TEST(Window, EndsWhereTheOutflowSlowsDown) {
     s.F.push_back(0);
     s.lines.push_back(s.t.size());
   }
-  const auto w = csd::find_window(s, {});
+  const auto w = csd::find_window(s, {}, 0);
   EXPECT_NEAR(w.tmax, 100, 2.0);
   EXPECT_NE(w.end_reason.find("outflow slows down"), std::string::npos) << w.end_reason;
   const auto r = csd::analyse_span(s, w, {});
   EXPECT_NEAR(r.flow.slope, 12, 3 * r.flow.slope_err);
   csd::WindowOptions off;
   off.detect_break = false;
-  EXPECT_GT(csd::find_window(s, off).tmax, 130) << "--no-break keeps the tail";
+  EXPECT_GT(csd::find_window(s, off, 0).tmax, 130) << "--no-break keeps the tail";
 }

@@ -1,0 +1,105 @@
+// The thresholds file (inputs/thresholds.tsv): its parser, the defaults csd takes from it and
+// in.silo's generated blocks.
+#include "csd/csdfit.h"
+#include "csd/shapes.h"
+#include "csd/thresholds.h"
+#include "csd/window.h"
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using csdtest::expect_error;
+
+namespace {
+
+const std::string kHeader = "name\tvalue\tunit\tmeaning\n";
+const std::string kRows = "clog_time\t5\tsqrt(d/g)\tstall\n"
+                          "empty_frac\t0.25\tof the grains\tclog or empty\n"
+                          "min_window_grains\t200\tgrains\tfit\n";
+
+csd::Thresholds parse(const std::string &text) {
+  std::istringstream in(text);
+  return csd::parse_thresholds(in, "fixture.tsv");
+}
+
+std::string slurp(const std::string &path) {
+  std::ifstream in(path);
+  std::ostringstream all;
+  all << in.rdbuf();
+  return all.str();
+}
+
+} // namespace
+
+TEST(Thresholds, BuiltInTableIsTheSourceFileAndCsdsDefaults) {
+  const auto file = csd::read_thresholds(std::string(CSD_SOURCE_DIR) + "/inputs/thresholds.tsv");
+  const auto &built = csd::thresholds();
+  EXPECT_EQ(built.clog_time, file.clog_time) << "rebuild after editing thresholds.tsv";
+  EXPECT_EQ(built.empty_frac, file.empty_frac);
+  EXPECT_EQ(built.min_window_grains, file.min_window_grains);
+  EXPECT_EQ(file.clog_time, 5);
+  EXPECT_EQ(file.empty_frac, 0.25);
+  EXPECT_EQ(file.min_window_grains, 200);
+  EXPECT_EQ(csd::WindowOptions{}.clog_time, file.clog_time);
+  EXPECT_EQ(csd::WindowOptions{}.empty_frac, file.empty_frac);
+  EXPECT_EQ(csd::FitSelection{}.min_window_grains, file.min_window_grains);
+}
+
+TEST(Thresholds, ParsesAFixtureInAnyOrder) {
+  const auto t = parse("# comment\n" + kHeader +
+                       "min_window_grains\t50\tgrains\tfit\n"
+                       "empty_frac\t0.5\tof the grains\tx\n"
+                       "clog_time\t2.5\tsqrt(d/g)\tstall\n");
+  EXPECT_EQ(t.clog_time, 2.5);
+  EXPECT_EQ(t.clog_time_text, "2.5");
+  EXPECT_EQ(t.empty_frac, 0.5);
+  EXPECT_EQ(t.min_window_grains, 50);
+  EXPECT_EQ(t.source, "fixture.tsv");
+}
+
+TEST(Thresholds, RefusesBadFiles) {
+  expect_error<csd::ParseError>([] { parse("name\tvalue\tunit\n" + kRows); },
+                                {"fixture.tsv", "header"});
+  expect_error<csd::ParseError>([] { parse(kHeader + "clog_time\t5\tsqrt(d/g)\n"); },
+                                {"3 tab-separated fields, not 4"});
+  expect_error<csd::ParseError>([] { parse(kHeader + kRows + "tmax\t3000\tsqrt(d/g)\tx\n"); },
+                                {"'tmax'", "not one csd knows"});
+  expect_error<csd::ParseError>([] { parse(kHeader + kRows + "clog_time\t6\tsqrt(d/g)\tx\n"); },
+                                {"clog_time is listed twice"});
+  expect_error<csd::ParseError>([] { parse(kHeader + "clog_time\t5\tsqrt(d/g)\tstall\n"); },
+                                {"no threshold empty_frac"});
+  expect_error<csd::ParseError>([] { parse(kHeader + "clog_time\t5s\tsqrt(d/g)\tx\n"); },
+                                {"'5s'", "not a number above 0"});
+  expect_error<csd::ParseError>([] { parse(kHeader + "empty_frac\t1\tof the grains\tx\n"); },
+                                {"not a number between 0 and 1"});
+  expect_error<csd::ParseError>([] { csd::read_thresholds("/nonexistent/thresholds.tsv"); },
+                                {"/nonexistent/thresholds.tsv", "cannot be opened"});
+}
+
+TEST(Thresholds, SplicesTheBlockIntoAnInput) {
+  const auto t = parse(kHeader + kRows);
+  const auto block = csd::thresholds_lammps(t);
+  EXPECT_NE(block.find("\nvariable tclog        index 5 "), std::string::npos) << block;
+  EXPECT_NE(block.find("\nvariable empty_frac   index 0.25 "), std::string::npos) << block;
+  const auto end = block.substr(block.rfind('\n', block.size() - 2) + 1);
+  const auto begin = block.substr(0, block.find('\n') + 1);
+  const std::string in = "before\n" + begin + "variable tclog index 10\n" + end + "after\n";
+  EXPECT_EQ(csd::splice_thresholds_lammps(in, t, "in.x"), "before\n" + block + "after\n");
+  expect_error<csd::InputError>(
+      [&] { csd::splice_thresholds_lammps("before\n" + begin, t, "in.x"); },
+      {"in.x has no generated thresholds"});
+}
+
+// What `csd shapes --in-silo inputs/in.silo` writes is in.silo itself: both generated blocks
+// are current (else: csd shapes --in-silo inputs/in.silo -o inputs/in.silo).
+TEST(Thresholds, InSilosGeneratedBlocksAreCurrent) {
+  const std::string path = std::string(CSD_SOURCE_DIR) + "/inputs/in.silo";
+  const std::string in = slurp(path);
+  ASSERT_FALSE(in.empty());
+  EXPECT_EQ(csd::splice_lammps(in, csd::shapes(), path), in) << "stale shape table";
+  EXPECT_EQ(csd::splice_thresholds_lammps(in, csd::thresholds(), path), in)
+      << "stale thresholds: rerun csd shapes --in-silo inputs/in.silo -o inputs/in.silo";
+}
