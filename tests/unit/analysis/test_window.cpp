@@ -43,7 +43,7 @@ TEST(Window, DropsStartupAndStopsAtClog) {
   EXPECT_LT(w.tmin, 7.5);
   // 575 of 1900 grains out: 1325 left, more than 0.25 of them
   EXPECT_TRUE(w.clogged);
-  EXPECT_EQ(w.end_reason.rfind("clog: no outflow for 5 after t = 59.", 0), 0u) << w.end_reason;
+  EXPECT_EQ(w.end_reason.rfind("clog: no outflow for 5 after t = 60", 0), 0u) << w.end_reason;
   EXPECT_NE(w.end_reason.find(", 1325 grains left"), std::string::npos) << w.end_reason;
   // The last grain leaves just before t = 60.
   EXPECT_NEAR(w.tmax, 60, 0.2);
@@ -57,7 +57,7 @@ TEST(Window, AStallWithFewGrainsLeftIsAnEmptySilo) {
   const auto s = discharge(10, 5, 60, 2, 1e9, 0.5, 1);
   const auto empty = csd::find_window(s, {}, 700); // 125 left, at most 175
   EXPECT_FALSE(empty.clogged);
-  EXPECT_EQ(empty.end_reason.rfind("the silo ran empty: no outflow for 5 after t = 59.", 0), 0u)
+  EXPECT_EQ(empty.end_reason.rfind("the silo ran empty: no outflow for 5 after t = 60", 0), 0u)
       << empty.end_reason;
   EXPECT_NE(empty.end_reason.find(", 125 grains left (at most 0.25 of 700)"), std::string::npos)
       << empty.end_reason;
