@@ -29,7 +29,7 @@ using namespace FixConst;
 
 FixOutflow::FixOutflow(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), xrange_flag(0), xlo(0.0), xhi(0.0), delete_flag(0), ddelete(0.0),
-      stepcounted(nullptr), reduced_step(-1) {
+      stepcounted(nullptr), present(0.0), reduced_step(-1) {
   if (narg < 4) error->all(FLERR, "fix outflow: missing yexit (height of the exit plane)");
   yexit = utils::numeric(FLERR, arg[3], false, lmp);
   int iarg = 4;
@@ -153,29 +153,21 @@ void FixOutflow::pre_exchange() {
 }
 
 /* ---------------------------------------------------------------------- */
-// Fold every rank's increments into the global totals (collective).
+// Fold every rank's increments into the global totals, and count the grains counted but still
+// in the box, in one reduction (collective).
 
 void FixOutflow::reduce() {
-  double sum[3];
-  MPI_Allreduce(pending, sum, 3, MPI_DOUBLE, MPI_SUM, world);
+  int *mask = atom->mask;
+  double local[4] = {pending[0], pending[1], pending[2], 0.0}, sum[4];
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && stepcounted[i] >= 0.0) local[3] += 1.0;
+  MPI_Allreduce(local, sum, 4, MPI_DOUBLE, MPI_SUM, world);
   for (int k = 0; k < 3; k++) {
     total[k] += sum[k];
     pending[k] = 0.0;
   }
+  present = sum[3];
   reduced_step = update->ntimestep;
-}
-
-/* ---------------------------------------------------------------------- */
-// Grains of the group counted but still in the box (collective): they are not part of what is
-// left in the silo, though a count of the group includes them until they are deleted.
-
-double FixOutflow::counted_present() {
-  int *mask = atom->mask;
-  bigint n = 0, nall = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((mask[i] & groupbit) && stepcounted[i] >= 0.0) n++;
-  MPI_Allreduce(&n, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  return static_cast<double>(nall);
 }
 
 /* ----------------------------------------------------------------------
@@ -183,9 +175,8 @@ double FixOutflow::counted_present() {
 ------------------------------------------------------------------------- */
 
 double FixOutflow::compute_vector(int n) {
-  if (n == 3) return counted_present();
   if (reduced_step != update->ntimestep) reduce();
-  return total[n];
+  return n == 3 ? present : total[n];
 }
 
 /* ---------------------------------------------------------------------- */

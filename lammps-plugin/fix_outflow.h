@@ -50,10 +50,10 @@ class FixOutflow : public Fix {
   // running totals, reduced over ranks only when output or a restart asks for them
   double total[3];     // grains counted, their mass (mass), grains deleted
   double pending[3];   // this rank's increments since the last reduction
+  double present;      // grains counted but not yet deleted, at the last reduction
   bigint reduced_step; // step of the last reduction
 
   void reduce();
-  double counted_present();
 };
 
 } // namespace LAMMPS_NS
