@@ -60,7 +60,8 @@ add_executable(csd_cli
   cli/replicas.cpp
   cli/shapes.cpp
   cli/report.cpp
-  cli/report_avalanches.cpp)
+  cli/report_avalanches.cpp
+  cli/report_stability.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
 target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
 silo_warnings(csd_cli)

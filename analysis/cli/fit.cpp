@@ -146,19 +146,25 @@ CLI::App *add_fit(CLI::App &app, FitOptions &opt) {
   return c;
 }
 
-int cmd_fit(const FitOptions &opt) {
+json fit_json(const FitOptions &opt) {
   const auto rows = csd::read_all_runs(opt.runs.files);
-  const double gacc = opt.runs.g;
-  const auto fits = csd::fit_by_shape(rows, gacc, opt.runs.sel);
+  const auto fits = csd::fit_by_shape(rows, opt.runs.g, opt.runs.sel);
+  json j = csd::shapes_json(fits);
+  fit_models(rows, fits, opt.runs.g, opt.model, &j, nullptr);
+  fit_budgets(rows, fits, opt.runs.g, opt.budget, &j, nullptr);
+  return j;
+}
+
+int cmd_fit(const FitOptions &opt) {
   std::ofstream file;
   std::ostream &os = output(opt.out, file);
   if (opt.format == Format::json) {
-    json j = csd::shapes_json(fits);
-    fit_models(rows, fits, gacc, opt.model, &j, nullptr);
-    fit_budgets(rows, fits, gacc, opt.budget, &j, nullptr);
-    os << j.dump(2) << "\n";
+    os << fit_json(opt).dump(2) << "\n";
     return 0;
   }
+  const auto rows = csd::read_all_runs(opt.runs.files);
+  const double gacc = opt.runs.g;
+  const auto fits = csd::fit_by_shape(rows, gacc, opt.runs.sel);
   // the model and the budget are text only: the CSV and Markdown tables stay tables
   std::ostream *text = opt.format == Format::text ? &os : nullptr;
   fit_models(rows, fits, gacc, opt.model, nullptr, text);

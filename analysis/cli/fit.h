@@ -6,6 +6,7 @@
 #include "csd/csdmodel.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ struct FitOptions {
 
 // Registers `fit` on app, filling opt when parsed.
 CLI::App *add_fit(CLI::App &app, FitOptions &opt);
+// C_SD per shape as `csd fit --json` writes it: the fit, its model in L and W and, if asked, the
+// budget for an error (writing opt.budget.curve when it names a file).
+nlohmann::json fit_json(const FitOptions &opt);
 // Runs it: C_SD per shape, its model in L and W and, if asked, the budget for an error.
 int cmd_fit(const FitOptions &opt);
 

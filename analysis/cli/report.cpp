@@ -11,10 +11,20 @@ namespace csdcli {
 
 namespace {
 
+// A report csd builds and where its figures go.
+struct Report {
+  ReportBuilder build;
+  std::string figs; // relative to the docs directory
+  bool own_figs;    // figs holds only what this report draws: emptied before each build
+};
+
 /* ---------------------------------------------------------------------- */
 // The reports csd builds, by name.
-const std::map<std::string, ReportBuilder> &report_builders() {
-  static const std::map<std::string, ReportBuilder> b = {{"avalanches", avalanches_report}};
+const std::map<std::string, Report> &report_builders() {
+  static const std::map<std::string, Report> b = {
+      {"avalanches", {avalanches_report, "avalanches/figs", true}},
+      // its figures sit beside the study's results in docs/stability/
+      {"stability", {stability_report, "stability", false}}};
   return b;
 }
 
@@ -33,29 +43,32 @@ CLI::App *add_report(CLI::App &app, ReportOptions &opt) {
   c->add_option("--docs", opt.docs, "the docs directory")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
-  add_plot_options(c, opt.plot, "--figs", "write the figures here (default: docs/NAME/figs)");
+  add_plot_options(c, opt.plot, "--figs",
+                   "write the figures here (default: docs/NAME/figs, emptied first; docs/stability "
+                   "for stability)");
   return c;
 }
 
 /* ---------------------------------------------------------------------- */
 int cmd_report(const ReportOptions &opt) {
   namespace fs = std::filesystem;
+  const Report &report = report_builders().at(opt.name);
   ReportPaths p;
   p.name = opt.name;
   p.results = "results";
   PlotArgs plot = opt.plot;
   // --figs is relative to where csd was started, the rest to the docs directory
-  const fs::path figs =
-      plot.dir.empty() ? fs::path(opt.docs) / opt.name / "figs" : fs::path(plot.dir);
+  const fs::path figs = plot.dir.empty() ? fs::path(opt.docs) / report.figs : fs::path(plot.dir);
   fs::create_directories(figs);
   plot.dir = fs::relative(figs, opt.docs).generic_string();
   fs::current_path(opt.docs);
-  for (const auto &f : fs::directory_iterator(plot.dir)) // only what this build draws
-    if (f.is_regular_file()) fs::remove(f.path());
+  if (report.own_figs) // only what this build draws
+    for (const auto &f : fs::directory_iterator(plot.dir))
+      if (f.is_regular_file()) fs::remove(f.path());
   p.figs = plot.dir;
   p.plot = plot.options();
   const std::string in = opt.name + "/report.md.in", out = opt.name + ".md";
-  csd::render_template_file(in, out, report_builders().at(opt.name)(p));
+  csd::render_template_file(in, out, report.build(p));
   std::cerr << "report: wrote " << (fs::path(opt.docs) / out).generic_string() << "\n";
   return 0;
 }

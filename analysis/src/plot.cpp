@@ -322,6 +322,92 @@ std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
   return gnuplot_figure(stem, b.str(), "800,600", opt);
 }
 
+namespace {
+
+/* ---------------------------------------------------------------------- */
+// How many points the curves have in all; throws AnalysisError for a curve whose x and y differ
+// in length.
+std::size_t curve_points(const std::vector<const Curve *> &curves) {
+  std::size_t n = 0;
+  for (const Curve *c : curves) {
+    if (c->x.size() != c->y.size())
+      throw AnalysisError("The curve '" + c->title + "' has " + std::to_string(c->x.size()) +
+                          " x values but " + std::to_string(c->y.size()) + " y values.");
+    n += c->x.size();
+  }
+  return n;
+}
+
+/* ---------------------------------------------------------------------- */
+// Writes the curves into the data file `path` as gnuplot data sets (index 0, 1, ...: two blank
+// lines between them), each headed by its title.
+void write_curves(const std::string &path, const std::vector<const Curve *> &curves) {
+  auto o = open_out(path);
+  for (const Curve *c : curves) {
+    o << "# " << c->title << "\n";
+    for (std::size_t i = 0; i < c->x.size(); ++i)
+      o << c->x[i] << " " << c->y[i] << "\n";
+    o << "\n\n";
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// A gnuplot string literal: single-quoted, a quote inside doubled.
+std::string gp_quote(const std::string &s) {
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+} // namespace
+
+/* ---------------------------------------------------------------------- */
+// The relative error of dF/dt of each run against its analysed span.
+std::vector<std::string> plot_error_vs_span(const std::vector<Curve> &runs, const std::string &stem,
+                                            const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  std::vector<const Curve *> all;
+  for (const auto &c : runs)
+    all.push_back(&c);
+  if (curve_points(all) == 0) return {};
+  write_curves(join(opt.outdir, dat), all);
+  std::ostringstream b;
+  b << "set logscale xy\nset grid\n"
+       "set xlabel 'analysed discharge span (time units sqrt(d/g); cost: steps = span / dt)' "
+       "noenhanced\nset ylabel 'relative standard error of dF/dt' noenhanced\nplot ";
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    b << (i ? ", " : "") << gp_quote(i ? "" : dat) << " index " << i << " u 1:2 w lp t "
+      << gp_quote(runs[i].title) << " noenhanced";
+  return gnuplot_figure(stem, b.str(), "900,600", opt);
+}
+
+/* ---------------------------------------------------------------------- */
+// The C_SD error of each shape's fits against their core-hours, with the target.
+std::vector<std::string> plot_error_vs_core(const std::vector<Curve> &soft,
+                                            const std::vector<Curve> &stiff, double target,
+                                            const std::string &stem, const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  std::vector<const Curve *> all;
+  for (const auto &c : soft)
+    all.push_back(&c);
+  for (const auto &c : stiff)
+    all.push_back(&c);
+  if (curve_points(all) == 0) return {};
+  write_curves(join(opt.outdir, dat), all);
+  std::ostringstream b;
+  b << std::setprecision(6)
+    << "set logscale xy\nset grid\nset key outside right\n"
+       "set xlabel 'core-hours spent (runs of the shape, mean wall time each)' noenhanced\n"
+       "set ylabel 'C_SD error of the fit' noenhanced\nplot ";
+  for (std::size_t i = 0; i < all.size(); ++i)
+    b << gp_quote(i ? "" : dat) << " index " << i << " u 1:2 w lp"
+      << (i < soft.size() ? "" : " lw 2 dt 2") << " t " << gp_quote(all[i]->title)
+      << " noenhanced, ";
+  b << target << " w l lc rgb 'black' dt 3 t '+-" << target << "' noenhanced";
+  return gnuplot_figure(stem, b.str(), "900,600", opt);
+}
+
 std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
                                        const BeverlooFit &fit, const std::string &stem,
                                        const PlotOptions &opt) {

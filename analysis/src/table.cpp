@@ -1,6 +1,7 @@
 #include "csd/table.h"
 
 #include "csd/errors.h"
+#include "csd/lines.h"
 
 #include <algorithm>
 #include <cmath>
@@ -342,6 +343,53 @@ std::vector<RunRow> read_all_runs(const std::vector<std::string> &paths) {
     for (auto &r : read_runs(p))
       rows.push_back(std::move(r));
   return rows;
+}
+
+/* ---------------------------------------------------------------------- */
+// Index of a column by its header name.
+std::size_t CsvTable::column(const std::string &name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it != columns.end()) return static_cast<std::size_t>(it - columns.begin());
+  std::string have;
+  for (const auto &c : columns)
+    have += (have.empty() ? "" : ", ") + c;
+  throw ParseError(path, 1, "the table has no column '" + name + "' (it has " + have + ").");
+}
+
+/* ---------------------------------------------------------------------- */
+// One cell as a finite number.
+double CsvTable::number(std::size_t row, std::size_t col) const {
+  return parse_number(rows.at(row).at(col), path, lines.at(row), col + 1);
+}
+
+/* ---------------------------------------------------------------------- */
+// A comma-separated table with a header, as text cells.
+CsvTable read_csv(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw ParseError(path, 0, "cannot open the file; check the path.");
+  CsvTable t;
+  t.path = path;
+  std::string line;
+  std::size_t lineno = 0;
+  const auto next = [&] {
+    if (!std::getline(in, line)) return false;
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!next() || line.empty()) throw ParseError(path, 0, "the file has no header line.");
+  t.columns = csv_fields(line);
+  while (next()) {
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    auto f = csv_fields(line);
+    if (f.size() != t.columns.size())
+      throw ParseError(path, lineno,
+                       "the row has " + std::to_string(f.size()) + " cells, the header " +
+                           std::to_string(t.columns.size()) + ".");
+    t.rows.push_back(std::move(f));
+    t.lines.push_back(lineno);
+  }
+  return t;
 }
 
 json shapes_json(const std::vector<ShapeFit> &fits) {

@@ -49,4 +49,4 @@ scene kn2e8 2e8 50
 
 # 3. analysis
 bash "$here/collect.sh" "$build" "$runs"
-bash "$here/report.sh" "$build"
+SILO_CSD=$csd bash "$here/report.sh"

@@ -58,6 +58,23 @@ std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
 std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
                                           const std::string &stem, const PlotOptions &opt);
 
+// One line of a figure: its title in the key and its points.
+struct Curve {
+  std::string title;
+  std::vector<double> x, y;
+};
+
+// The stability study's relative standard error of dF/dt against the analysed span of simulated
+// time (sqrt(d/g)), one line per run, on log scales. No files when no run has a point.
+std::vector<std::string> plot_error_vs_span(const std::vector<Curve> &runs, const std::string &stem,
+                                            const PlotOptions &opt);
+// C_SD error of a fit against the core-hours its runs took, one line per shape: `soft` thin and
+// `stiff` thick and dashed (two stiffnesses of the same shapes), with the target error as a
+// horizontal line, on log scales. No files when no shape has a point.
+std::vector<std::string> plot_error_vs_core(const std::vector<Curve> &soft,
+                                            const std::vector<Curve> &stiff, double target,
+                                            const std::string &stem, const PlotOptions &opt);
+
 // Avalanche sizes: the survival function P(S >= s) of each scene on a log scale (stem_survival),
 // and <s> against L for each shape and W with the no-obstacle value as a line (stem_vs_L).
 std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scenes,

@@ -46,6 +46,25 @@ std::vector<RunRow> read_runs(const std::string &path);
 // The rows of every file, in the order given.
 std::vector<RunRow> read_all_runs(const std::vector<std::string> &paths);
 
+// A CSV file as text: its header's names and each row's cells, so that a column is found by its
+// name. A cell keeps the file's text ("2e5", "0.05"), a number is parsed when asked for.
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> lines; // the file's 1-based line of each row
+
+  // Index of the column `name`; throws ParseError naming the file and listing its columns.
+  std::size_t column(const std::string &name) const;
+  // The cell (row, col) as a number; throws ParseError naming the file and line when it is not.
+  double number(std::size_t row, std::size_t col) const;
+};
+
+// Reads a comma-separated table with a header line (cells quoted as write_runs_csv quotes
+// them); blank lines are skipped. Throws ParseError when the file cannot be read, has no header,
+// or a row has another number of cells than the header.
+CsvTable read_csv(const std::string &path);
+
 nlohmann::json shapes_json(const std::vector<ShapeFit> &fits);
 void write_shapes_csv(std::ostream &os, const std::vector<ShapeFit> &fits);
 void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits);

@@ -10,8 +10,8 @@ lmp=${1:-${SILO_LMP:-lmp_silo}}
 work=${2:-$(mktemp -d)}
 in=$(cd "$here/../../../inputs" && pwd)/in.silo
 shift $(($# < 2 ? $# : 2))
-# the names of inputs/shapes.tsv (comments and its header line left out)
-shapes=${*:-$(awk -F'\t' '!/^#/ && NF && ++n > 1 {print $1}' "$(dirname "$in")/shapes.tsv")}
+# the names of inputs/shapes.tsv, from csd ($SILO_CSD, else csd on the PATH)
+shapes=${*:-$(SILO_SHAPES="$(dirname "$in")/shapes.tsv" "${SILO_CSD:-csd}" shapes)}
 for s in $shapes; do
   mkdir -p "$work/$s"
   (cd "$work/$s" && "$lmp" -in "$in" -var shape $s -var W 6 -var L 6.3 -var seed 5 \

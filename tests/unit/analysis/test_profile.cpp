@@ -4,6 +4,7 @@
 #include "csd/plot.h"
 #include "csd/profile.h"
 #include "csd/shapes.h"
+#include "helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -253,4 +254,39 @@ TEST(Plot, CsdAgainstLDrawsTheRunsAndTheModel) {
   const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
   EXPECT_NE(script.find("L trend model"), std::string::npos) << script;
   EXPECT_NE(script.find("0.3+(0.01"), std::string::npos) << script;
+}
+
+// The error figures: one data set per curve (gnuplot's index), the stiff curves thick and dashed,
+// the target as a line, titles as they are (no enhanced-text subscripts); none without points.
+TEST(Plot, ErrorFiguresWriteOneDataSetPerCurve) {
+  csd::PlotOptions opt;
+  opt.outdir = ::testing::TempDir();
+  opt.run = false;
+  const auto read = [&](const std::string &name) {
+    std::ifstream in(opt.outdir + "/" + name);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  const std::vector<csd::Curve> soft = {{"bar_10 (kn = 2e5)", {0.1, 0.2}, {0.03, 0.02}}},
+                                stiff = {{"circle (kn = 2e8)", {1.5}, {0.004}}};
+  csd::plot_error_vs_core(soft, stiff, 0.01, "evc", opt);
+  EXPECT_EQ(read("evc.dat"),
+            "# bar_10 (kn = 2e5)\n0.1 0.03\n0.2 0.02\n\n\n# circle (kn = 2e8)\n1.5 0.004\n\n\n");
+  const std::string gp = read("evc.gp");
+  EXPECT_NE(gp.find("'evc.dat' index 0 u 1:2 w lp t 'bar_10 (kn = 2e5)' noenhanced, '' index 1 "
+                    "u 1:2 w lp lw 2 dt 2 t 'circle (kn = 2e8)' noenhanced, 0.01 w l lc rgb "
+                    "'black' dt 3 t '+-0.01' noenhanced"),
+            std::string::npos)
+      << gp;
+  const std::vector<csd::Curve> runs = {{"kn2e5", {14.45, 28.95}, {0.569, 19.1}},
+                                        {"it's", {15.3}, {2.25}}};
+  const auto files = csd::plot_error_vs_span(runs, "evs", opt);
+  ASSERT_EQ(files.size(), 1u); // the script only: gnuplot not run
+  EXPECT_EQ(read("evs.dat"), "# kn2e5\n14.45 0.569\n28.95 19.1\n\n\n# it's\n15.3 2.25\n\n\n");
+  EXPECT_NE(read("evs.gp").find("'' index 1 u 1:2 w lp t 'it''s' noenhanced"), std::string::npos);
+  EXPECT_TRUE(csd::plot_error_vs_span({{"empty", {}, {}}}, "none", opt).empty());
+  csdtest::expect_error<csd::AnalysisError>(
+      [&] {
+        csd::plot_error_vs_span({{"odd", {1, 2}, {1}}}, "odd", opt);
+      },
+      {"'odd'", "2 x values but 1 y values"});
 }

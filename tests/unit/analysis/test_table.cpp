@@ -204,3 +204,24 @@ TEST(Table, BadTables) {
   TempFile nan("source,shape,tmin,tmax,Q,Q_err,dFdt,dFdt_err\na,circle,1,2,nan,1,1,1\n", ".csv");
   expect_error<csd::ParseError>([&] { csd::read_runs(nan.path()); }, {":2:", "not finite"});
 }
+
+// A CSV read as text: columns found by name, cells kept as written (quoted commas too),
+// numbers parsed on request, and the errors name the file, the line and what is there.
+TEST(CsvTable, ReadsCellsByColumnName) {
+  TempFile f("run,kn,tout\r\nkn2e5,2e5,0.05\n\n\"a,b\",2e8,0.1\n", ".csv");
+  const csd::CsvTable t = csd::read_csv(f.path());
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.column("kn"), 1u);
+  EXPECT_EQ(t.rows[0][t.column("kn")], "2e5");
+  EXPECT_EQ(t.rows[0][t.column("tout")], "0.05"); // the header's '\r' is gone
+  EXPECT_EQ(t.rows[1][0], "a,b");
+  EXPECT_EQ(t.lines[1], 4u); // the blank line counts
+  EXPECT_DOUBLE_EQ(t.number(1, t.column("kn")), 2e8);
+  expect_error<csd::ParseError>([&] { t.column("window"); },
+                                {"no column 'window'", "run, kn, tout"});
+  expect_error<csd::ParseError>([&] { t.number(1, 0); }, {f.path(), "4"});
+  TempFile bad("a,b\n1,2,3\n", ".csv");
+  expect_error<csd::ParseError>([&] { csd::read_csv(bad.path()); }, {":2", "3 cells", "header 2"});
+  TempFile empty("", ".csv");
+  expect_error<csd::ParseError>([&] { csd::read_csv(empty.path()); }, {"no header"});
+}
