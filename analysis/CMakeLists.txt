@@ -62,6 +62,7 @@ add_executable(csd_cli
   cli/shapes.cpp
   cli/report.cpp
   cli/report_avalanches.cpp
+  cli/report_stability.cpp
   cli/causes.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
 target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
