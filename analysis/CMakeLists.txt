@@ -37,7 +37,9 @@ add_library(csd STATIC
   src/replicas.cpp
   src/budget.cpp
   src/csdmodel.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/report_tables.cpp
+  src/collect.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC silo_core GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen fmt::fmt)
@@ -60,7 +62,9 @@ add_executable(csd_cli
   cli/replicas.cpp
   cli/shapes.cpp
   cli/report.cpp
-  cli/report_avalanches.cpp)
+  cli/report_avalanches.cpp
+  cli/report_reproduction.cpp
+  cli/collect.cpp)
 set_target_properties(csd_cli PROPERTIES OUTPUT_NAME csd)
 target_link_libraries(csd_cli PRIVATE csd CLI11::CLI11 fmt::fmt)
 silo_warnings(csd_cli)

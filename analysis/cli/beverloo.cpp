@@ -5,7 +5,6 @@
 #include "csd/plot.h"
 #include "csd/table.h"
 
-#include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
 #include <iostream>
@@ -42,13 +41,7 @@ int cmd_beverloo(const BeverlooOptions &opt) {
                              {"residual", f.residuals[i]}});
     os << j.dump(2) << "\n";
   } else {
-    fmt::print(os,
-               "Q_no = C (W - k d)^(3/2): C = {} grains/sqrt(d/g)/d^(3/2), k = {} (correlation "
-               "{:.2g}; chi2/ndof = {:.3g}/{})\n",
-               pm(f.C, f.C_err), pm(f.k, f.k_err), f.corr, f.chi2, f.ndof);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      fmt::print(os, "  W = {:g}: Q_no = {} ({} runs), residual {:.3g}\n", pts[i].W,
-                 pm(pts[i].Q, pts[i].Q_err), pts[i].runs, f.residuals[i]);
+    csd::write_beverloo_text(os, pts, f);
   }
   if (!opt.plot.dir.empty())
     for (const auto &name : csd::plot_beverloo(pts, f, "beverloo", opt.plot.options()))

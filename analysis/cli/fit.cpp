@@ -87,12 +87,8 @@ void fit_models(const std::vector<csd::RunRow> &rows, const std::vector<csd::Sha
 
 void print_fits_text(std::ostream &os, const std::vector<csd::ShapeFit> &fits) {
   for (const auto &f : fits) {
-    for (const auto &e : f.excluded)
-      fmt::print(os, "{}: left out {}: {}\n", f.shape, e.source, e.reason);
-    if (f.sources.empty()) {
-      fmt::print(os, "{}: no C_SD, every run was left out (--min-grains)\n", f.shape);
-      continue;
-    }
+    csd::write_left_out(os, f);
+    if (f.sources.empty()) continue;
     fmt::print(os,
                "{}: C_SD = {} from {} runs (chi2/ndof = {:.3g}/{}, error from the error bars "
                "alone +- {:.2g})\n",

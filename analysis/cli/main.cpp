@@ -2,6 +2,7 @@
 // A thin layer over the csd library: each subcommand's options and body are in its own file.
 #include "avalanches.h"
 #include "beverloo.h"
+#include "collect.h"
 #include "convergence.h"
 #include "exit.h"
 #include "fit.h"
@@ -62,7 +63,9 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
         add(app, csdcli::add_replicas, csdcli::cmd_replicas),
         add(app, csdcli::add_shapes, csdcli::cmd_shapes),
-        add(app, csdcli::add_report, csdcli::cmd_report)};
+        add(app, csdcli::add_report, csdcli::cmd_report),
+        add(app, csdcli::add_scenes, csdcli::cmd_scenes),
+        add(app, csdcli::add_merge, csdcli::cmd_merge)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

@@ -5,8 +5,6 @@
 #include "csd/errors.h"
 #include "csd/shapes.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <iostream>
 
@@ -189,10 +187,6 @@ csd::Profile ProfileSpan::average(const std::string &file) const {
 void add_profile_span(CLI::App *app, ProfileSpan &s) {
   app->add_option("--from", s.from, "first output step averaged")->check(kFinite);
   app->add_option("--to", s.to, "last output step averaged")->check(kFinite);
-}
-
-std::string pm(double v, double e) {
-  return fmt::format("{:.4g} +- {:.2g}", v, e);
 }
 
 } // namespace csdcli

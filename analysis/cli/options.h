@@ -9,6 +9,7 @@
 #include "csd/profile.h"
 #include "csd/run.h"
 #include "csd/series.h"
+#include "csd/table.h"
 #include "csd/window.h"
 
 #include <CLI/CLI.hpp>
@@ -82,7 +83,6 @@ struct ProfileSpan {
 };
 void add_profile_span(CLI::App *app, ProfileSpan &s);
 
-// A value and its error as the text outputs print them.
-std::string pm(double v, double e);
+using csd::pm;
 
 } // namespace csdcli

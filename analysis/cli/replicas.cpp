@@ -5,8 +5,6 @@
 #include "csd/replicas.h"
 #include "csd/table.h"
 
-#include <fmt/format.h>
-
 #include <fstream>
 #include <ostream>
 
@@ -37,33 +35,10 @@ int cmd_replicas(const ReplicaOptions &opt) {
                              "--replicas K) or lower --min-runs.");
   std::ofstream file;
   std::ostream &os = output(opt.out, file);
-  if (opt.format == Format::csv) {
-    os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
-          "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
-          "dfdt_excess_sd\n";
-    for (const auto &s : sets)
-      os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                        "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                        "{:.10g}\n",
-                        s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
-                        s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.mean, s.Q.sd,
-                        s.Q.err_median, s.Q.pull_sd, s.Q.excess_sd, s.dFdt.mean, s.dFdt.sd,
-                        s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd);
-    return 0;
-  }
-  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | spread beyond the "
-        "errors | Q pull sd | dF/dt pull sd |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto &s : sets)
-    os << fmt::format("| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
-                      "{:.4f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} |\n",
-                      s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
-                      s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.pull_sd,
-                      s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err);
-  const csd::PooledPulls p = csd::pooled_pulls(sets);
-  os << fmt::format("\nPooled over the {} scenes ({} runs): pull sd {:.2f} +- {:.2f} for C_SD, "
-                    "{:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the errors are "
-                    "right).\n",
-                    p.sets, p.runs, p.csd, p.csd_err, p.Q, p.Q_err, p.dFdt, p.dFdt_err);
+  if (opt.format == Format::csv)
+    csd::write_replicas_csv(os, sets);
+  else
+    csd::write_replicas_markdown(os, sets);
   return 0;
 }
 

@@ -14,7 +14,8 @@ namespace {
 /* ---------------------------------------------------------------------- */
 // The reports csd builds, by name.
 const std::map<std::string, ReportBuilder> &report_builders() {
-  static const std::map<std::string, ReportBuilder> b = {{"avalanches", avalanches_report}};
+  static const std::map<std::string, ReportBuilder> b = {{"avalanches", avalanches_report},
+                                                         {"reproduction", reproduction_report}};
   return b;
 }
 

@@ -31,6 +31,7 @@ struct ReportPaths {
 // results/ and figures into figs/ (which holds only what this report draws).
 using ReportBuilder = csd::Renderers (*)(const ReportPaths &paths);
 csd::Renderers avalanches_report(const ReportPaths &paths);
+csd::Renderers reproduction_report(const ReportPaths &paths);
 
 // Registers `report` on app, filling opt when parsed.
 CLI::App *add_report(CLI::App &app, ReportOptions &opt);

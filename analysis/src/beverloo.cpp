@@ -1,6 +1,9 @@
 #include "csd/beverloo.h"
 
 #include "csd/errors.h"
+#include "csd/table.h"
+
+#include <fmt/ostream.h>
 
 #include <Eigen/Dense>
 
@@ -103,6 +106,19 @@ BeverlooFit fit_beverloo(const std::vector<BeverlooPoint> &points) {
   f.corr = cov(0, 1) / (f.C_err * f.k_err);
   f.residuals.assign(r.data(), r.data() + n);
   return f;
+}
+
+/* ---------------------------------------------------------------------- */
+// The Beverloo fit as text: C, k, their correlation and chi2, then each width's Q_no.
+void write_beverloo_text(std::ostream &os, const std::vector<BeverlooPoint> &pts,
+                         const BeverlooFit &f) {
+  fmt::print(os,
+             "Q_no = C (W - k d)^(3/2): C = {} grains/sqrt(d/g)/d^(3/2), k = {} (correlation "
+             "{:.2g}; chi2/ndof = {:.3g}/{})\n",
+             pm(f.C, f.C_err), pm(f.k, f.k_err), f.corr, f.chi2, f.ndof);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    fmt::print(os, "  W = {:g}: Q_no = {} ({} runs), residual {:.3g}\n", pts[i].W,
+               pm(pts[i].Q, pts[i].Q_err), pts[i].runs, f.residuals[i]);
 }
 
 } // namespace csd

@@ -1,13 +1,16 @@
 #include "csd/csdfit.h"
 
 #include "csd/errors.h"
+#include "csd/table.h"
 #include "silo/gsl_guard.h"
 
 #include <gsl/gsl_roots.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 namespace csd {
@@ -192,8 +195,8 @@ std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g,
                                          "rerun `csd run` with --shape"});
         continue;
       }
-      const double grains = r->Q * (r->tmax - r->tmin);
-      if (grains < sel.min_window_grains) {
+      if (sel.too_few_grains(*r)) {
+        const double grains = FitSelection::window_grains(*r);
         std::ostringstream why;
         // Q (tmax - tmin) estimates the count; a fraction of a grain would be false precision.
         why << "its window (t = " << r->tmin << " .. " << r->tmax << ") discharged about "
@@ -210,6 +213,43 @@ std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g,
     out.push_back(std::move(f));
   }
   return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// The bars' C_SD by width, one series per W, over all W, and the paper's.
+std::vector<WidthSeries> csd_vs_bar_width(const std::vector<RunRow> &runs, double g,
+                                          const FitSelection &sel) {
+  // bar C_SD of a set of runs, by width
+  auto bars = [&](const std::vector<RunRow> &rs) {
+    std::vector<WidthPoint> pts;
+    for (const auto &f : fit_by_shape(rs, g, sel))
+      if (const auto w = bar_width(f.shape); w && !f.sources.empty())
+        pts.push_back({*w, f.origin.slope, f.origin.slope_err});
+    std::sort(pts.begin(), pts.end(),
+              [](const WidthPoint &a, const WidthPoint &b) { return a.width < b.width; });
+    return pts;
+  };
+  std::map<double, std::vector<RunRow>> byW;
+  for (const auto &r : runs)
+    if (bar_width(r.meta.shape)) byW[r.meta.W].push_back(r);
+  std::vector<WidthSeries> series;
+  for (const auto &[W, rs] : byW) {
+    std::ostringstream t;
+    t << "W = " << W << " d";
+    series.push_back({t.str(), bars(rs)});
+  }
+  if (byW.size() > 1) series.push_back({"all W", bars(runs)});
+  std::set<double> widths;
+  for (const auto &s : series)
+    for (const auto &p : s.points)
+      widths.insert(p.width);
+  if (widths.size() < 2) return {};
+  WidthSeries paper{"paper (simulation)", {}};
+  for (double w : widths)
+    if (const auto p = paper_csd("bar" + std::to_string(static_cast<int>(w))))
+      paper.points.push_back({w, p->simulation, p->simulation_err});
+  series.push_back(std::move(paper));
+  return series;
 }
 
 } // namespace csd

@@ -116,7 +116,7 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
     }
     any_obstacle = any_obstacle || r.meta.shape != kUnknownShape;
     if (r.meta.shape != kUnknownShape && // as the C_SD fit: no unknown shape, no early clogs
-        r.Q * (r.tmax - r.tmin) >= sel.min_window_grains)
+        !sel.too_few_grains(r))
       by[r.meta.shape][r.meta.W].push_back(&r);
   }
   if (!any_obstacle)
@@ -245,40 +245,12 @@ std::vector<std::string> plot_csd_vs_L(const std::vector<RunRow> &runs,
 std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const FitSelection &sel) {
-  struct Point {
-    double width, csd, err;
-  };
-  // bar C_SD of a set of runs, by width
-  auto bars = [&](const std::vector<RunRow> &rs) {
-    std::vector<Point> pts;
-    for (const auto &f : fit_by_shape(rs, g, sel))
-      if (const auto w = bar_width(f.shape); w && !f.sources.empty())
-        pts.push_back({*w, f.origin.slope, f.origin.slope_err});
-    std::sort(pts.begin(), pts.end(),
-              [](const Point &a, const Point &b) { return a.width < b.width; });
-    return pts;
-  };
-  std::map<double, std::vector<RunRow>> byW;
-  for (const auto &r : runs)
-    if (bar_width(r.meta.shape)) byW[r.meta.W].push_back(r);
-  std::vector<std::pair<std::string, std::vector<Point>>> series;
-  for (const auto &[W, rs] : byW) {
-    std::ostringstream t;
-    t << "W = " << W << " d";
-    series.emplace_back(t.str(), bars(rs));
-  }
-  if (byW.size() > 1) series.emplace_back("all W", bars(runs));
+  const std::vector<WidthSeries> series = csd_vs_bar_width(runs, g, sel);
+  if (series.empty()) return {};
   std::set<double> widths;
-  for (const auto &[t, pts] : series)
-    for (const auto &p : pts)
+  for (const auto &s : series)
+    for (const auto &p : s.points)
       widths.insert(p.width);
-  if (widths.size() < 2) return {};
-
-  std::vector<Point> paper;
-  for (double w : widths)
-    if (const auto p = paper_csd("bar" + std::to_string(static_cast<int>(w))))
-      paper.push_back({w, p->simulation, p->simulation_err});
-  series.emplace_back("paper (simulation)", paper);
   const std::string dat = stem + ".dat";
   std::ostringstream b;
   b << "set grid\nset key left top\nset xlabel 'bar width (d)'\nset ylabel 'C_{SD}'\n"
@@ -287,8 +259,8 @@ std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g
     auto o = open_out(join(opt.outdir, dat));
     o << "# width C_SD C_SD_err, one block per series\n";
     for (std::size_t i = 0; i < series.size(); ++i) {
-      o << "# " << series[i].first << "\n";
-      for (const auto &p : series[i].second)
+      o << "# " << series[i].title << "\n";
+      for (const auto &p : series[i].points)
         o << p.width << " " << p.csd << " " << p.err << "\n";
       o << "\n\n";
       // side by side: each series shifted by 0.1 d so the error bars do not hide each other
@@ -296,7 +268,7 @@ std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g
           0.1 * (static_cast<double>(i) - 0.5 * static_cast<double>(series.size() - 1));
       b << (i ? ", " : "") << "'" << dat << "' index " << i << " u ($1+" << dx
         << "):2:3 w yerrorlines pt " << (i + 1 == series.size() ? 6 : 7) << " lc " << i + 1
-        << " t '" << series[i].first << "'";
+        << " t '" << series[i].title << "'";
     }
   }
   return gnuplot_figure(stem, b.str(), "800,600", opt);

@@ -1,8 +1,11 @@
 #include "csd/replicas.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <ostream>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -59,7 +62,7 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
   std::vector<std::tuple<std::string, double, double>> order;
   for (const auto &r : runs) {
     if (!r.has_force || r.meta.shape == "none" || r.meta.shape == kUnknownShape ||
-        r.Q * (r.tmax - r.tmin) < sel.min_window_grains)
+        sel.too_few_grains(r))
       continue;
     const auto key = std::make_tuple(r.meta.shape, r.meta.W, r.meta.L);
     if (groups[key].empty()) order.push_back(key);
@@ -107,6 +110,40 @@ PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets) {
     *e = *v / std::sqrt(2 * n);
   }
   return p;
+}
+
+/* ---------------------------------------------------------------------- */
+// One CSV row per replica set: C_SD, Q and dF/dt spreads.
+void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets) {
+  os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
+        "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
+        "dfdt_excess_sd\n";
+  for (const auto &s : sets)
+    os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
+                      "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
+                      "{:.10g}\n",
+                      s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
+                      s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.mean, s.Q.sd,
+                      s.Q.err_median, s.Q.pull_sd, s.Q.excess_sd, s.dFdt.mean, s.dFdt.sd,
+                      s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd);
+}
+
+/* ---------------------------------------------------------------------- */
+// One Markdown row per replica set, then the pulls pooled over them.
+void write_replicas_markdown(std::ostream &os, const std::vector<ReplicaSet> &sets) {
+  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | spread beyond the "
+        "errors | Q pull sd | dF/dt pull sd |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto &s : sets)
+    os << fmt::format("| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
+                      "{:.4f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} |\n",
+                      s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
+                      s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.pull_sd,
+                      s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err);
+  const PooledPulls p = pooled_pulls(sets);
+  os << fmt::format("\nPooled over the {} scenes ({} runs): pull sd {:.2f} +- {:.2f} for C_SD, "
+                    "{:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the errors are "
+                    "right).\n",
+                    p.sets, p.runs, p.csd, p.csd_err, p.Q, p.Q_err, p.dFdt, p.dFdt_err);
 }
 
 } // namespace csd

@@ -54,6 +54,9 @@ std::string render_line(const std::string &line, const Renderers &renderers,
       text = r->second(arg);
     } catch (const ParseError &) {
       throw;
+    } catch (const InputError &e) { // still the input's fault: the same class, located
+      throw InputError(file + ":" + std::to_string(lineno) + ": @" + name +
+                       "@ could not be filled: " + e.what());
     } catch (const std::exception &e) {
       throw ParseError(file, lineno, "@" + name + "@ could not be filled: " + e.what());
     }

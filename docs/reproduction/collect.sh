@@ -39,43 +39,27 @@ trap 'rm -rf "$tmp"' EXIT
 
 # merge NEW into the committed table OLD (same header; rows keyed by their first field, NEW's
 # win), sorted by that key after the header
-merge() { # old new sep
-  local old=$1 new=$2 sep=$3
-  if [[ $replace == 1 || ! -s $old ]]; then cp "$new" "$old"; return; fi
-  if [[ $(head -1 "$old") != "$(head -1 "$new")" ]]; then
-    echo "collect.sh: $old has other columns than csd's table now; rerun the scenes and collect" \
-      "them with --replace (rows of older analyses cannot be redone without their series)" >&2
-    exit 2
-  fi
-  { head -1 "$new"
-    awk -F"$sep" 'NR == FNR {if (FNR > 1) seen[$1] = 1; next} FNR > 1 && !($1 in seen)' \
-      "$new" "$old" | cat - <(tail -n +2 "$new") | LC_ALL=C sort -t"$sep" -k1,1
-  } > "$tmp/merged"
-  mv "$tmp/merged" "$old"
+merge() { # old new [--tsv]
+  if [[ $replace == 1 || ! -s $1 ]]; then cp "$2" "$1"; return; fi
+  "$csd" merge "$@"
 }
 
 one() { # output csv, output tsv, runs dirs...
   local csv=$1 tsv=$2 csvs=() runs
   shift 2
   shopt -s nullglob
-  printf 'scene\tstatus\tdischarge_time\tcounted\tremaining\tsegments\twall_s\n' > "$tmp/tsv"
   for runs in "$@"; do
     # each finished scene's scene.run.csv, redone where csd is newer
     python3 "$here/../../inputs/sweep" --runs "$runs" --analysis-only --csd "$csd" \
       > /dev/null 2>&1 || true
     csvs+=("$runs"/*/scene.run.csv)
-    for d in "$runs"/*/scene.done; do
-      local dir=${d%/scene.done}
-      awk -v s="$(basename "$dir")" -v w="$(awk '{print $1}' "$dir/scene.wall" 2>/dev/null)" \
-        '{v[$1] = $2} END {printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", s, v["status"], v["time"],
-                           v["counted"], v["remaining"], v["segments"], w}' "$d" >> "$tmp/tsv"
-    done
   done
+  "$csd" scenes "$@" -o "$tmp/tsv"
   [[ ${#csvs[@]} -gt 0 ]] || { echo "collect.sh: no scene.run.csv under $*" >&2; exit 2; }
   "$csd" table "${csvs[@]}" --format csv |
     sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' > "$tmp/csv"
-  merge "$csv" "$tmp/csv" ,
-  merge "$tsv" "$tmp/tsv" $'\t'
+  merge "$csv" "$tmp/csv"
+  merge "$tsv" "$tmp/tsv" --tsv
   echo "collect.sh: $csv ($(($(wc -l < "$csv") - 1)) runs, ${#csvs[@]} from $*), $tsv" >&2
 }
 [[ $# -eq 0 ]] || one "$res/runs.csv" "$res/scenes.tsv" "$@"

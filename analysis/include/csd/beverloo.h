@@ -12,6 +12,7 @@
 #include "csd/run.h"
 
 #include <cstddef>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -40,5 +41,9 @@ std::vector<BeverlooPoint> qno_points(const std::vector<RunRow> &runs);
 // Throws AnalysisError for fewer than two distinct widths, a zero error, or no fit with
 // W > k for every point.
 BeverlooFit fit_beverloo(const std::vector<BeverlooPoint> &points);
+
+// The fit and its points as `csd beverloo` prints them: one line for C and k, one per width.
+void write_beverloo_text(std::ostream &os, const std::vector<BeverlooPoint> &points,
+                         const BeverlooFit &fit);
 
 } // namespace csd

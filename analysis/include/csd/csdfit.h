@@ -60,6 +60,10 @@ struct ShapeFit {
 // out and listed, not silently weighted.
 struct FitSelection {
   double min_window_grains = 200; // Q (grains per time unit) * window length, at least
+  // The grains a run's window discharged, Q (tmax - tmin): an estimate of the count.
+  static double window_grains(const RunRow &r) { return r.Q * (r.tmax - r.tmin); }
+  // Whether the run has too few of them to enter a fit.
+  bool too_few_grains(const RunRow &r) const { return window_grains(r) < min_window_grains; }
 };
 
 // Groups runs by shape (runs without a force or with shape "none" are skipped; those of shape
@@ -69,5 +73,20 @@ struct FitSelection {
 // sources empty) but keeps its excluded list.
 std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g = 1.0,
                                    const FitSelection &sel = {});
+
+// C_SD of one bar width (d) in a series of csd_vs_bar_width.
+struct WidthPoint {
+  double width = 0, csd = 0, err = 0; // d; dimensionless
+};
+struct WidthSeries {
+  std::string title;              // "W = 6 d", "all W", "paper (simulation)"
+  std::vector<WidthPoint> points; // by width
+};
+
+// C_SD of the bars (shapes bar<N>) against their width N d: one series per exit width W and one
+// over all runs together when there are several W (each a fit_by_shape of those runs), then the
+// paper's simulation values at those widths. Empty when fewer than two bar widths have a fit.
+std::vector<WidthSeries> csd_vs_bar_width(const std::vector<RunRow> &runs, double g = 1.0,
+                                          const FitSelection &sel = {});
 
 } // namespace csd

@@ -37,9 +37,6 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
 std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
                                   const std::vector<ShapeFit> &fits, double g,
                                   const std::string &stem, const PlotOptions &opt);
-// C_SD of the bars (shapes bar<N>) against their width N d: one series per exit width W and one
-// over all runs together (each a `fit_by_shape` of those runs), beside the paper's simulation
-// values. Returns no files when fewer than two bar widths have a fit.
 // Per-run C_SD = |dF/dt| / (g Q_mass) against L, one point set per exit width, with the C_SD
 // model the data chose (csd/csdmodel.h) drawn for each width; one figure per shape with 2 or more
 // runs in its fit.
@@ -47,6 +44,8 @@ std::vector<std::string> plot_csd_vs_L(const std::vector<RunRow> &runs,
                                        const std::vector<ShapeFit> &fits, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const CsdModelOptions &mo = {});
+// C_SD of the bars against their width, the series of csd_vs_bar_width (csd/csdfit.h). Returns no
+// files when fewer than two bar widths have a fit.
 std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const FitSelection &sel = {});

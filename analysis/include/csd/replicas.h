@@ -15,6 +15,7 @@
 #include "csd/csdfit.h"
 #include "csd/run.h"
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -65,5 +66,11 @@ struct PooledPulls {
 };
 // Throws std::invalid_argument for no sets.
 PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets);
+
+// The sets as a CSV table, one row per scene (docs/results/replicas.csv).
+void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets);
+// The sets as a Markdown table and the pooled pulls below it; throws std::invalid_argument for
+// no sets.
+void write_replicas_markdown(std::ostream &os, const std::vector<ReplicaSet> &sets);
 
 } // namespace csd

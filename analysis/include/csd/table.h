@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,18 @@ void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits);
 
 // The paper's Table I for one shape (shapes()); nullopt for a shape the paper did not study.
 std::optional<PaperCsd> paper_csd(const std::string &shape);
+
+// A value and its error as the text outputs print them ("0.3491 +- 0.0082").
+std::string pm(double v, double e);
+
+// The lines of the text output of `csd fit` that say which runs a shape's fit left out
+// ("circle: left out SOURCE: REASON"), and that it has no C_SD when every run was.
+void write_left_out(std::ostream &os, const ShapeFit &fit);
+
+// The rows of a CSV file with a header (quoted fields as write_runs_csv writes them), each as
+// column name -> text. Throws ParseError naming the file and line for a row whose number of
+// fields is not the header's, or a file that cannot be read or has no header.
+std::vector<std::map<std::string, std::string>> read_csv_records(const std::string &path);
 
 // The label of a shape in shapes() ("Inverted triangle", "Bar (short $6d$ width)"), else its name.
 std::string shape_label(const std::string &shape);

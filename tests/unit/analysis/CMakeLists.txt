@@ -17,7 +17,9 @@ add_executable(csd_tests
   test_coverage.cpp
   test_stream.cpp
   test_shape_table.cpp
-  test_report.cpp)
+  test_report.cpp
+  test_report_tables.cpp
+  test_collect.cpp)
 target_link_libraries(csd_tests PRIVATE csd GTest::gtest GTest::gtest_main)
 target_compile_definitions(csd_tests PRIVATE
   CSD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,11 +2,14 @@
 // errors that name the template's line.
 #include "csd/report.h"
 
+#include "csd/errors.h"
+
 #include "helpers.h"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <stdexcept>
 
 using csdtest::expect_error;
 
@@ -42,10 +45,14 @@ TEST(Report, UnknownPlaceholderNamesLine) {
                                 {"t.md.in:2: ", "@MISSING@", "does not fill"});
 }
 
-// A renderer's failure carries the template's place.
+// A renderer's failure carries the template's place; a bad input (InputError, csd's exit
+// status 2) stays one.
 TEST(Report, RendererErrorNamesLine) {
   const csd::Renderers r = {
-      {"BAD", [](const std::string &) -> std::string { throw csd::InputError("no table."); }}};
+      {"BAD", [](const std::string &) -> std::string { throw std::runtime_error("no table."); }},
+      {"INPUT", [](const std::string &) -> std::string { throw csd::InputError("no such."); }}};
   expect_error<csd::ParseError>([&] { render("x\ny\n@BAD@\n", r); },
                                 {"t.md.in:3: ", "@BAD@ could not be filled: no table."});
+  expect_error<csd::InputError>([&] { render("@INPUT a@\n", r); },
+                                {"t.md.in:1: ", "@INPUT@ could not be filled: no such."});
 }

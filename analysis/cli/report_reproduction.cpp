@@ -1,0 +1,206 @@
+// csd report reproduction: docs/reproduction.md from the committed runs (results/runs.csv, the
+// variants' results/runs-NAME.csv, the replicas', pair2d-identity.csv and the snapshots).
+#include "report.h"
+
+#include "csd/beverloo.h"
+#include "csd/errors.h"
+#include "csd/plot.h"
+#include "csd/replicas.h"
+#include "csd/report_tables.h"
+#include "csd/shapes.h"
+#include "csd/table.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+namespace csdcli {
+
+namespace {
+
+/* ---------------------------------------------------------------------- */
+// The variants the report shows (@VARIANT NAME@, results/runs-NAME.csv from collect.sh
+// --variant): the variant's label and the default runs' label.
+const std::map<std::string, csd::VariantLabels> &variant_labels() {
+  static const std::map<std::string, csd::VariantLabels> v = {
+      {"kn2e8", {"kn = 2e8", "kn = 2e5"}},
+      {"thick2", {"2 d thick", "1 d thick"}},
+      {"thick4", {"4 d thick", "1 d thick"}},
+      {"ellcentres", {"centres 4.62 d", "envelope 4.62 d"}},
+      {"seeds", {"other seeds", "the grid's seed"}},
+      {"pair2d", {"2d kernel, in.silo now", "stock kernel, earlier"}}};
+  return v;
+}
+
+/* ---------------------------------------------------------------------- */
+// Whether a committed table is there and not empty (the optional ones: variants, replicas).
+bool committed(const std::string &path) {
+  namespace fs = std::filesystem;
+  return fs::is_regular_file(path) && fs::file_size(path) > 0;
+}
+
+/* ---------------------------------------------------------------------- */
+// Every line of `text` indented by 4 spaces: a Markdown code block.
+std::string code_block(const std::string &text) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);)
+    out += "    " + line + "\n";
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// One image link per PNG among `files` (the figures of one csd plot stem), by name.
+std::string figure_links(const std::vector<std::string> &files, const std::string &figs,
+                         const std::string &stem) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  for (const auto &f : files)
+    if (fs::path(f).extension() == ".png") names.push_back(fs::path(f).filename().string());
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto &n : names)
+    out +=
+        "![" + fs::path(n).stem().string().substr(stem.size() + 1) + "](" + figs + "/" + n + ")\n";
+  return out.empty() ? "\n" : out;
+}
+
+/* ---------------------------------------------------------------------- */
+// A column of one record of a CSV file, or ParseError naming the file.
+const std::string &column(const std::map<std::string, std::string> &rec, const std::string &name,
+                          const std::string &path) {
+  const auto it = rec.find(name);
+  if (it == rec.end())
+    throw csd::ParseError(path, 0, "the table has no column " + name + ": regenerate it.");
+  return it->second;
+}
+
+/* ---------------------------------------------------------------------- */
+// The pair2d check (pair2d-identity.csv): per scene, how many rows of its series are the same.
+std::string pair2d_identity(const std::string &path) {
+  std::string out;
+  for (const auto &rec : csd::read_csv_records(path)) {
+    const std::string &header = column(rec, "header_identical", path);
+    out += fmt::format("* {}: {} of {} rows identical{}\n", column(rec, "scene", path),
+                       column(rec, "identical_rows", path), column(rec, "rows", path),
+                       header != "" && header != "0" ? ", and the header" : "; the headers differ");
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// The Beverloo fit of the no-obstacle runs with its figure, or why there is none.
+std::string beverloo(const std::vector<csd::RunRow> &runs, const csd::PlotOptions &plot) {
+  std::vector<csd::BeverlooPoint> pts;
+  csd::BeverlooFit fit;
+  try {
+    pts = csd::qno_points(runs);
+    fit = csd::fit_beverloo(pts);
+  } catch (const csd::AnalysisError &e) { // fewer than two widths of no-obstacle runs
+    return code_block(e.what());
+  }
+  csd::plot_beverloo(pts, fit, "beverloo", plot);
+  std::ostringstream text;
+  csd::write_beverloo_text(text, pts, fit);
+  return code_block(text.str());
+}
+
+/* ---------------------------------------------------------------------- */
+// The replicas' spread (results/runs-replicas.csv), also written into results/replicas.csv.
+std::string replicas(const std::string &results, double g, const csd::FitSelection &sel) {
+  const std::string runs = results + "/runs-replicas.csv";
+  if (!committed(runs)) return "(no runs-replicas.csv committed yet)";
+  const auto sets = csd::replica_sets(csd::read_runs(runs), g, sel);
+  {
+    std::ofstream csv = open_for_writing(results + "/replicas.csv");
+    csd::write_replicas_csv(csv, sets);
+  }
+  std::ostringstream md;
+  csd::write_replicas_markdown(md, sets);
+  return md.str();
+}
+
+/* ---------------------------------------------------------------------- */
+// The snapshots committed for the shapes (the no-obstacle scene too), one image link each.
+std::string snapshots(const std::string &results) {
+  std::string out;
+  for (const auto &s : csd::shapes().shapes) {
+    const std::string png = results + "/snapshots/" + s.name + ".png";
+    if (std::filesystem::exists(png)) out += "![" + s.name + "](" + png + ") ";
+  }
+  return out + "\n";
+}
+
+/* ---------------------------------------------------------------------- */
+// Text that a renderer returns whatever its argument.
+csd::Renderer fixed(std::string text) {
+  return [t = std::move(text)](const std::string &) { return t; };
+}
+
+} // namespace
+
+/* ---------------------------------------------------------------------- */
+csd::Renderers reproduction_report(const ReportPaths &p) {
+  const double g = 1.0; // the runs are in reduced units
+  const csd::FitSelection sel;
+  const std::string runs_csv = p.results + "/runs.csv";
+  const auto runs = csd::read_runs(runs_csv);
+  const auto fits = csd::fit_by_shape(runs, g, sel);
+  std::ostringstream table;
+  csd::write_shapes_markdown(table, fits);
+  {
+    std::ofstream csv = open_for_writing(p.results + "/csd.csv");
+    csd::write_shapes_csv(csv, fits);
+    std::ofstream md = open_for_writing(p.results + "/csd.md");
+    md << table.str();
+  }
+  // the shapes in the report's order (shapes()'s); the tables leave out the no-obstacle scene
+  std::vector<std::string> shapes;
+  for (const auto &s : csd::shapes().shapes)
+    if (s.name != "none") shapes.push_back(s.name);
+
+  const auto vs_L = csd::plot_vs_L(runs, "q_dfdt_vs_L", p.plot, sel);
+  csd::plot_csd(runs, fits, g, "dfdt_vs_Q", p.plot);
+  const auto csd_vs_L = csd::plot_csd_vs_L(runs, fits, g, "csd_vs_L", p.plot);
+  csd::plot_vs_width(runs, g, "csd_vs_width", p.plot, sel);
+  const auto width_series = csd::csd_vs_bar_width(runs, g, sel);
+  const std::string width = width_series.empty() ? "(fewer than two bar widths fitted)"
+                                                 : csd::bar_width_table(width_series) +
+                                                       "\n![C_SD against bar width](" + p.figs +
+                                                       "/csd_vs_width.png)";
+
+  std::ostringstream left_out;
+  for (const auto &f : fits)
+    csd::write_left_out(left_out, f);
+  const std::string excluded = left_out.str().empty() ? "    (none)" : code_block(left_out.str());
+
+  auto variant = [results = p.results, runs, fits, g, sel](const std::string &name) {
+    const auto labels = variant_labels().find(name);
+    if (labels == variant_labels().end())
+      throw csd::InputError("report.md.in shows an unknown variant " + name +
+                            " (add it to variant_labels() in report_reproduction.cpp).");
+    const std::string file = results + "/runs-" + name + ".csv";
+    if (!committed(file)) return "(no runs-" + name + ".csv committed yet)";
+    return csd::variant_tables(csd::read_runs(file), runs, fits, labels->second, g, sel);
+  };
+  return {{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
+          {"CSD_TABLE", fixed(table.str())},
+          {"CHECK", fixed(csd::fit_check_table(fits))},
+          {"EXCLUDED", fixed(excluded)},
+          {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},
+          {"RATIO", fixed(csd::run_csd_tables(runs, shapes, g, sel))},
+          {"WBAND", fixed(csd::loading_band_table(fits))},
+          {"BEVERLOO", fixed(beverloo(runs, p.plot))},
+          {"VARIANT", variant},
+          {"WIDTH", fixed(width)},
+          {"REPLICAS", fixed(replicas(p.results, g, sel))},
+          {"PAIR2D_IDENTITY", fixed(pair2d_identity(p.results + "/pair2d-identity.csv"))},
+          {"SNAPSHOTS", fixed(snapshots(p.results))},
+          {"FIGS_VS_L", fixed(figure_links(vs_L, p.figs, "q_dfdt_vs_L"))},
+          {"FIGS_CSD_VS_L", fixed(figure_links(csd_vs_L, p.figs, "csd_vs_L"))}};
+}
+
+} // namespace csdcli

@@ -1,0 +1,26 @@
+// Collecting finished sweeps into the committed tables (docs/reproduction/collect.sh): the
+// status of each scene, and tables merged by their key so that runs over several sessions add up.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace csd {
+
+// The header of scenes_tsv's table (tab-separated).
+constexpr const char *kScenesHeader =
+    "scene\tstatus\tdischarge_time\tcounted\tremaining\tsegments\twall_s";
+
+// One row of that table per finished scene under the runs directories (inputs/sweep --runs; a
+// scene is a subdirectory with a scene.done of "key value" lines, and scene.wall whose first field
+// is its wall time in s), by directory name within each runs directory; the header first. A key
+// the file lacks is an empty cell.
+std::string scenes_tsv(const std::vector<std::string> &runs_dirs);
+
+// The committed table `old` with the rows of `update` merged in: rows are keyed by their first
+// field (sep-separated), update's win, and the rows come sorted by key after the header. Throws
+// InputError naming `old_path` when the headers differ.
+std::string merge_tables(const std::string &old, const std::string &update, char sep,
+                         const std::string &old_path);
+
+} // namespace csd

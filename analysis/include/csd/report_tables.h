@@ -1,0 +1,58 @@
+// The Markdown tables of the reproduction report (docs/reproduction.md) that are built from the
+// runs and their C_SD fits: C_SD per exit width, the runs' own |dF/dt| / (g Q_mass), the fit
+// checks, the loading band, a variant beside the default runs and C_SD against bar width.
+#pragma once
+
+#include "csd/csdfit.h"
+#include "csd/run.h"
+
+#include <string>
+#include <vector>
+
+namespace csd {
+
+// The exit widths (d) of the runs with an obstacle (shape other than "none"), ascending.
+std::vector<double> obstacle_widths(const std::vector<RunRow> &runs);
+
+// One run's -dF/dt / (g Q_mass) (csd/replicas.h's run_csd, with the sign of -dF/dt: a load that
+// grows shows as negative) and its error to `decimals` decimals, with "*" when the C_SD fits
+// leave the run out (sel).
+std::string run_csd_cell(const RunRow &r, int decimals, double g, const FitSelection &sel);
+
+// C_SD per exit width: the fit over the runs of each W of obstacle_widths, one row per shape of
+// `shapes` (in that order), "C ± err (runs)" in each cell ("- (0)" when every run of that W was
+// left out, "-" without runs).
+std::string csd_by_width_table(const std::vector<RunRow> &runs,
+                               const std::vector<std::string> &shapes, double g,
+                               const FitSelection &sel);
+
+// Run by run, run_csd_cell to 2 decimals by L, one table per exit width, under "W = .. d" lines;
+// rows for the shapes of `shapes` (in that order) with runs at that W.
+std::string run_csd_tables(const std::vector<RunRow> &runs, const std::vector<std::string> &shapes,
+                           double g, const FitSelection &sel);
+
+// Per fitted shape: its runs, the runs left out, chi2/ndof, and the free-intercept slope and
+// intercept ("-" with fewer than 3 runs).
+std::string fit_check_table(const std::vector<ShapeFit> &fits);
+
+// Per fitted shape: C_SD and the loading-band width W_band = C_SD W_flow with W_flow the silo's
+// width (kSiloWidth), in d and in mm (Units' d).
+std::string loading_band_table(const std::vector<ShapeFit> &fits);
+
+// The labels of a variant (runs with one setting changed) and of the default runs beside it.
+struct VariantLabels {
+  std::string variant, defaults; // "kn = 2e8", "kn = 2e5"
+};
+
+// A variant beside the default runs of the same scenes (shape, W, L): per shape its fit, the
+// defaults' fit over those scenes and the defaults' fit over all their runs (`all`); then run by
+// run the variant's and the default run's run_csd_cell (3 decimals) and Q, sorted by shape, W and
+// L.
+std::string variant_tables(const std::vector<RunRow> &variant, const std::vector<RunRow> &defaults,
+                           const std::vector<ShapeFit> &all, const VariantLabels &labels, double g,
+                           const FitSelection &sel);
+
+// csd_vs_bar_width's series as a table: one row per bar width, one column per series.
+std::string bar_width_table(const std::vector<WidthSeries> &series);
+
+} // namespace csd

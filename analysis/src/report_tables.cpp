@@ -1,0 +1,248 @@
+// The reproduction report's tables from the runs and their fits.
+#include "csd/report_tables.h"
+
+#include "csd/errors.h"
+#include "csd/replicas.h"
+#include "csd/table.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace csd {
+
+namespace {
+
+/* ---------------------------------------------------------------------- */
+// A fit's C_SD and error to 3 decimals with its number of runs, `unit` after it.
+std::string fit_cell(const ShapeFit &f, const char *unit) {
+  return fmt::format("{:.3f} ± {:.3f} ({}{})", f.origin.slope, f.origin.slope_err, f.sources.size(),
+                     unit);
+}
+
+/* ---------------------------------------------------------------------- */
+// A table's header row and rule: first column, then one column per title.
+std::string table_head(const std::string &first, const std::vector<std::string> &titles) {
+  std::string head = "| " + first + " |", rule = "|---|";
+  for (const auto &t : titles) {
+    head += " " + t + " |";
+    rule += "---|";
+  }
+  return head + "\n" + rule + "\n";
+}
+
+/* ---------------------------------------------------------------------- */
+// The fits by their shape's name.
+std::map<std::string, const ShapeFit *> by_shape(const std::vector<ShapeFit> &fits) {
+  std::map<std::string, const ShapeFit *> out;
+  for (const auto &f : fits)
+    out[f.shape] = &f;
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// fit_by_shape, or no fits when the runs have no obstacle run with a force.
+std::vector<ShapeFit> fits_or_none(const std::vector<RunRow> &runs, double g,
+                                   const FitSelection &sel) {
+  try {
+    return fit_by_shape(runs, g, sel);
+  } catch (const AnalysisError &) {
+    return {};
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// The scene of a run: shape, W and L (d).
+std::tuple<std::string, double, double> scene(const RunRow &r) {
+  return {r.meta.shape, r.meta.W, r.meta.L};
+}
+
+} // namespace
+
+/* ---------------------------------------------------------------------- */
+// The distinct W of the obstacle runs.
+std::vector<double> obstacle_widths(const std::vector<RunRow> &runs) {
+  std::set<double> w;
+  for (const auto &r : runs)
+    if (r.meta.W > 0 && r.meta.shape != "none") w.insert(r.meta.W);
+  return {w.begin(), w.end()};
+}
+
+/* ---------------------------------------------------------------------- */
+// A run's signed C_SD with its error, marked when the fits leave it out.
+std::string run_csd_cell(const RunRow &r, int decimals, double g, const FitSelection &sel) {
+  const RunCsd c = run_csd(r, g);
+  return fmt::format("{:.{}f} ± {:.{}f}{}", -std::copysign(c.csd, r.dFdt), decimals, c.err,
+                     decimals, sel.too_few_grains(r) ? "*" : "");
+}
+
+/* ---------------------------------------------------------------------- */
+// C_SD by shape and exit width.
+std::string csd_by_width_table(const std::vector<RunRow> &runs,
+                               const std::vector<std::string> &shapes, double g,
+                               const FitSelection &sel) {
+  const auto widths = obstacle_widths(runs);
+  std::vector<std::string> titles;
+  std::map<std::pair<std::string, double>, std::string> cell;
+  for (double W : widths) {
+    titles.push_back(fmt::format("W = {:g} d", W));
+    std::vector<RunRow> mine;
+    for (const auto &r : runs)
+      if (r.meta.W == W) mine.push_back(r);
+    for (const auto &f : fits_or_none(mine, g, sel))
+      cell[{f.shape, W}] = f.sources.empty() ? "- (0)" : fit_cell(f, "");
+  }
+  std::string out = table_head("shape", titles);
+  for (const auto &s : shapes) {
+    out += "| " + s + " |";
+    for (double W : widths) {
+      const auto it = cell.find({s, W});
+      out += " " + (it == cell.end() ? std::string("-") : it->second) + " |";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// Per exit width, each run's C_SD by shape and L.
+std::string run_csd_tables(const std::vector<RunRow> &runs, const std::vector<std::string> &shapes,
+                           double g, const FitSelection &sel) {
+  std::string out;
+  for (double W : obstacle_widths(runs)) {
+    std::map<std::pair<std::string, double>, std::string> cell; // the last run of a scene
+    std::set<double> Ls;
+    std::set<std::string> present;
+    for (const auto &r : runs) {
+      if (r.meta.W != W || r.meta.shape == "none" || !r.has_force) continue;
+      cell[{r.meta.shape, r.meta.L}] = run_csd_cell(r, 2, g, sel);
+      Ls.insert(r.meta.L);
+      present.insert(r.meta.shape);
+    }
+    std::vector<std::string> titles;
+    for (double L : Ls)
+      titles.push_back(fmt::format("L = {:g}", L));
+    out += fmt::format("W = {:g} d (runs left out of the fits marked *):\n\n", W);
+    out += table_head("shape", titles);
+    for (const auto &s : shapes) {
+      if (!present.count(s)) continue;
+      out += "| " + s + " |";
+      for (double L : Ls) {
+        const auto it = cell.find({s, L});
+        out += " " + (it == cell.end() ? std::string("-") : it->second) + " |";
+      }
+      out += "\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// The fits' chi2 and free-intercept check.
+std::string fit_check_table(const std::vector<ShapeFit> &fits) {
+  std::string out =
+      table_head("shape", {"runs", "left out", "chi2/ndof", "free-intercept slope", "intercept"});
+  for (const auto &f : fits) {
+    if (f.sources.empty()) continue;
+    out += fmt::format(
+        "| {} | {} | {} | {:.1f}/{} | {} | {} |\n", f.shape, f.sources.size(), f.excluded.size(),
+        f.origin.chi2, f.origin.ndof,
+        f.free ? fmt::format("{:.3f} ± {:.3f}", f.free->slope, f.free->slope_err) : "-",
+        f.free ? fmt::format("{:.2f} ± {:.2f}", f.free->intercept, f.free->intercept_err) : "-");
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// W_band = C_SD W_flow per shape.
+std::string loading_band_table(const std::vector<ShapeFit> &fits) {
+  const double d_mm = Units{}.d * 1e3;
+  std::string out =
+      table_head("shape", {"C_SD", "W_band (d)", fmt::format("W_band (mm, d = {:g} mm)", d_mm)});
+  for (const auto &f : fits) {
+    if (f.sources.empty()) continue;
+    const double c = f.origin.slope, e = f.origin.slope_err;
+    out +=
+        fmt::format("| {} | {:.3f} ± {:.3f} | {:.1f} ± {:.1f} | {:.0f} ± {:.0f} |\n", f.shape, c, e,
+                    kSiloWidth * c, kSiloWidth * e, kSiloWidth * c * d_mm, kSiloWidth * e * d_mm);
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// A variant's fits and runs beside the default runs of its scenes.
+std::string variant_tables(const std::vector<RunRow> &variant, const std::vector<RunRow> &defaults,
+                           const std::vector<ShapeFit> &all, const VariantLabels &labels, double g,
+                           const FitSelection &sel) {
+  std::set<std::tuple<std::string, double, double>> scenes;
+  for (const auto &r : variant)
+    scenes.insert(scene(r));
+  std::vector<RunRow> same;
+  for (const auto &r : defaults)
+    if (scenes.count(scene(r))) same.push_back(r);
+  const auto same_fits = fits_or_none(same, g, sel);
+  const auto same_by = by_shape(same_fits), all_by = by_shape(all);
+  auto cell = [](const std::map<std::string, const ShapeFit *> &by, const std::string &shape) {
+    const auto it = by.find(shape);
+    return it == by.end() || it->second->sources.empty() ? std::string("-")
+                                                         : fit_cell(*it->second, " runs");
+  };
+  const std::string &v = labels.variant, &d = labels.defaults;
+  std::string out = table_head("shape", {v, d + ", the same scenes", d + ", all runs"});
+  for (const auto &f : fits_or_none(variant, g, sel))
+    if (!f.sources.empty())
+      out += fmt::format("| {} | {} | {} | {} |\n", f.shape, fit_cell(f, " runs"),
+                         cell(same_by, f.shape), cell(all_by, f.shape));
+  out += "\nRun by run, |dF/dt| / (g Q_mass) and Q (grains per time unit; * = left out of the "
+         "fits):\n\n";
+  out += table_head("shape", {"W", "L", "C_SD, " + v, "Q, " + v, "C_SD, " + d, "Q, " + d});
+  auto run_cells = [&](const RunRow &r) {
+    return run_csd_cell(r, 3, g, sel) + fmt::format(" | {:.2f} ± {:.2f}", r.Q, r.Q_err);
+  };
+  std::map<std::tuple<std::string, double, double>, std::string> beside; // the last of a scene
+  for (const auto &r : same)
+    beside[scene(r)] = run_cells(r);
+  std::vector<std::tuple<std::string, double, double, std::string>> rows;
+  for (const auto &r : variant) {
+    const auto it = beside.find(scene(r));
+    rows.emplace_back(r.meta.shape, r.meta.W, r.meta.L,
+                      fmt::format("| {} | {:g} | {:g} | {} | {} |\n", r.meta.shape, r.meta.W,
+                                  r.meta.L, run_cells(r),
+                                  it == beside.end() ? std::string("- | -") : it->second));
+  }
+  std::sort(rows.begin(), rows.end());
+  for (const auto &row : rows)
+    out += std::get<3>(row);
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// C_SD by bar width, one column per series.
+std::string bar_width_table(const std::vector<WidthSeries> &series) {
+  std::vector<std::string> titles;
+  std::set<double> widths;
+  for (const auto &s : series) {
+    titles.push_back(s.title);
+    for (const auto &p : s.points)
+      widths.insert(p.width);
+  }
+  std::string out = table_head("bar width (d)", titles);
+  for (double w : widths) {
+    out += fmt::format("| {:g} |", w);
+    for (const auto &s : series) {
+      const auto it = std::find_if(s.points.begin(), s.points.end(),
+                                   [w](const WidthPoint &p) { return p.width == w; });
+      out += it == s.points.end() ? std::string(" - |")
+                                  : fmt::format(" {:.3f} ± {:.3f} |", it->csd, it->err);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+} // namespace csd

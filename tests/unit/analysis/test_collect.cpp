@@ -1,0 +1,40 @@
+// collect.sh's steps: the merge of a new table into a committed one, and the scenes' status.
+#include "csd/collect.h"
+
+#include "csd/errors.h"
+
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using csdtest::expect_error;
+
+// New rows replace those of the same key, others stay, all sorted by key after the header.
+TEST(Collect, MergeTables) {
+  EXPECT_EQ(csd::merge_tables("k,v\nb,1\na,2\nc,3\n", "k,v\nc,9\nab,5\n", ',', "old.csv"),
+            "k,v\na,2\nab,5\nb,1\nc,9\n");
+  EXPECT_EQ(csd::merge_tables("k\tv\nx\t1\n", "k\tv\nx\t2\n", '\t', "old.tsv"), "k\tv\nx\t2\n");
+  expect_error<csd::InputError>([] { csd::merge_tables("k,v\n", "k,w\n", ',', "old.csv"); },
+                                {"old.csv has other columns", "--replace"});
+}
+
+// One row per scene.done, its keys in the header's order, the wall time from scene.wall.
+TEST(Collect, ScenesTsv) {
+  namespace fs = std::filesystem;
+  const fs::path runs = fs::path(testing::TempDir()) / "collect_runs";
+  fs::remove_all(runs);
+  fs::create_directories(runs / "b_W6");
+  fs::create_directories(runs / "a_W4");
+  fs::create_directories(runs / "c_unfinished");
+  std::ofstream(runs / "b_W6" / "scene.done")
+      << "status empty\ntime 99\ncounted 1700\nremaining 200\nsegments 1\n";
+  std::ofstream(runs / "b_W6" / "scene.wall") << "77.5 s\n";
+  std::ofstream(runs / "a_W4" / "scene.done") << "status clogged\n";
+  EXPECT_EQ(csd::scenes_tsv({runs.string()}), std::string(csd::kScenesHeader) +
+                                                  "\na_W4\tclogged\t\t\t\t\t\n" +
+                                                  "b_W6\tempty\t99\t1700\t200\t1\t77.5\n");
+  fs::remove_all(runs);
+}

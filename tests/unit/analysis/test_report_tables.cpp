@@ -1,0 +1,85 @@
+// The reproduction report's tables: cells computed from tiny fixtures of runs and fits.
+#include "csd/report_tables.h"
+
+#include "csd/table.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace {
+
+/* ---------------------------------------------------------------------- */
+// A run of `shape` at W, L with |dF/dt| = c Q (one grain of mass 1) over t = 0 .. tmax.
+csd::RunRow run(const std::string &shape, double W, double L, double c, double tmax = 100) {
+  csd::RunRow r;
+  r.source = shape + "_" + std::to_string(L);
+  r.meta.shape = shape;
+  r.meta.W = W;
+  r.meta.L = L;
+  r.mass_per_grain = 1;
+  r.tmin = 0;
+  r.tmax = tmax;
+  r.Q = 10 + L;
+  r.Q_err = 0.01 * r.Q;
+  r.dFdt = -c * r.Q;
+  r.dFdt_err = 0.1 * c * r.Q;
+  return r;
+}
+
+} // namespace
+
+// C_SD per W: the fit's value and runs in its cell, "- (0)" when the W's runs were all left out
+// (too few grains), "-" for a shape without runs; the no-obstacle W is no column.
+TEST(ReportTables, CsdByWidth) {
+  const std::vector<csd::RunRow> runs = {run("circle", 4, 1, 0.4), run("circle", 4, 2, 0.4),
+                                         run("circle", 4, 3, 0.4), run("circle", 6, 1, 0.3, 1),
+                                         run("none", 8, 0, 0)};
+  const std::string t = csd::csd_by_width_table(runs, {"circle", "square"}, 1.0, {});
+  EXPECT_EQ(t, "| shape | W = 4 d | W = 6 d |\n|---|---|---|\n"
+               "| circle | 0.400 ± 0.023 (3) | - (0) |\n| square | - | - |\n");
+}
+
+// A run's ratio keeps the sign of -dF/dt and is marked when its window has too few grains.
+TEST(ReportTables, RunCsdCell) {
+  csd::RunRow r = run("circle", 4, 1, 0.05, 10); // 110 grains: fewer than 200
+  r.dFdt = -r.dFdt;                              // a load that grows
+  r.Q_err = 0;
+  EXPECT_EQ(csd::run_csd_cell(r, 3, 1.0, {}), "-0.050 ± 0.005*");
+  csd::FitSelection sel;
+  sel.min_window_grains = 100;
+  EXPECT_EQ(csd::run_csd_cell(r, 2, 1.0, sel), "-0.05 ± 0.01");
+}
+
+// W_band = C_SD times the silo's 34 d, and in mm with d = 6.35 mm.
+TEST(ReportTables, LoadingBand) {
+  csd::ShapeFit f;
+  f.shape = "circle";
+  f.sources = {"a"};
+  f.origin.slope = 0.35;
+  f.origin.slope_err = 0.01;
+  EXPECT_EQ(csd::loading_band_table({f}),
+            "| shape | C_SD | W_band (d) | W_band (mm, d = 6.35 mm) |\n|---|---|---|---|\n"
+            "| circle | 0.350 ± 0.010 | 11.9 ± 0.3 | 76 ± 2 |\n");
+}
+
+// C_SD against bar width: a row per width, "-" where a series has no value.
+TEST(ReportTables, BarWidth) {
+  const std::vector<csd::WidthSeries> s = {{"W = 4 d", {{6, 0.25, 0.01}, {8, 0.3, 0.02}}},
+                                           {"paper (simulation)", {{6, 0.286, 0.014}}}};
+  EXPECT_EQ(csd::bar_width_table(s), "| bar width (d) | W = 4 d | paper (simulation) |\n"
+                                     "|---|---|---|\n| 6 | 0.250 ± 0.010 | 0.286 ± 0.014 |\n"
+                                     "| 8 | 0.300 ± 0.020 | - |\n");
+}
+
+// The CSV records by column name, quoted fields unquoted.
+TEST(ReportTables, CsvRecords) {
+  const std::string path = testing::TempDir() + "records.csv";
+  std::ofstream(path) << "scene,rows\n\"a,b\",12\nc,3\n";
+  const auto recs = csd::read_csv_records(path);
+  ASSERT_EQ(recs.size(), 2u);
+  EXPECT_EQ(recs[0].at("scene"), "a,b");
+  EXPECT_EQ(recs[1].at("rows"), "3");
+  std::remove(path.c_str());
+}
