@@ -3,6 +3,7 @@
 #include "avalanches.h"
 #include "beverloo.h"
 #include "causes.h"
+#include "collect.h"
 #include "convergence.h"
 #include "exit.h"
 #include "fit.h"
@@ -64,7 +65,9 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_replicas, csdcli::cmd_replicas),
         add(app, csdcli::add_causes, csdcli::cmd_causes),
         add(app, csdcli::add_shapes, csdcli::cmd_shapes),
-        add(app, csdcli::add_report, csdcli::cmd_report)};
+        add(app, csdcli::add_report, csdcli::cmd_report),
+        add(app, csdcli::add_scenes, csdcli::cmd_scenes),
+        add(app, csdcli::add_merge, csdcli::cmd_merge)};
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError &e) {

@@ -23,6 +23,7 @@ struct Report {
 const std::map<std::string, Report> &report_builders() {
   static const std::map<std::string, Report> b = {
       {"avalanches", {avalanches_report, "avalanches/figs", true}},
+      {"reproduction", {reproduction_report, "reproduction/figs", true}},
       // its figures sit beside the study's results in docs/stability/
       {"stability", {stability_report, "stability", false}}};
   return b;

@@ -33,6 +33,7 @@ struct ReportPaths {
 using ReportBuilder = csd::Renderers (*)(const ReportPaths &paths);
 csd::Renderers avalanches_report(const ReportPaths &paths);
 csd::Renderers stability_report(const ReportPaths &paths);
+csd::Renderers reproduction_report(const ReportPaths &paths);
 
 // Registers `report` on app, filling opt when parsed.
 CLI::App *add_report(CLI::App &app, ReportOptions &opt);
