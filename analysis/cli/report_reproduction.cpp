@@ -2,6 +2,8 @@
 // variants' results/runs-NAME.csv, the replicas', pair2d-identity.csv and the snapshots).
 #include "report.h"
 
+#include "csd/causes.h"
+
 #include "csd/beverloo.h"
 #include "csd/errors.h"
 #include "csd/plot.h"
@@ -22,16 +24,26 @@ namespace csdcli {
 namespace {
 
 /* ---------------------------------------------------------------------- */
-// The variants the report shows (@VARIANT NAME@, results/runs-NAME.csv from collect.sh
-// --variant): the variant's label and the default runs' label.
-const std::map<std::string, csd::VariantLabels> &variant_labels() {
-  static const std::map<std::string, csd::VariantLabels> v = {
-      {"kn2e8", {"kn = 2e8", "kn = 2e5"}},
-      {"thick2", {"2 d thick", "1 d thick"}},
-      {"thick4", {"4 d thick", "1 d thick"}},
-      {"ellcentres", {"centres 4.62 d", "envelope 4.62 d"}},
-      {"seeds", {"other seeds", "the grid's seed"}},
-      {"pair2d", {"2d kernel, in.silo now", "stock kernel, earlier"}}};
+// The variants (results/runs-NAME.csv from collect.sh --variant or reanalyse.sh), in the order
+// of the verdict table: the run they are compared with there (its base: "" for the default
+// runs.csv) and, for those the prose shows (@VARIANT NAME@), the variant's label and the
+// default runs' label.
+struct Variant {
+  std::string name, base;
+  csd::VariantLabels labels;
+};
+const std::vector<Variant> &variants() {
+  static const std::vector<Variant> v = {
+      {"replicas", "default", {}},
+      {"window6", "replicas", {}},
+      {"kn2e8", "replicas", {"kn = 2e8", "kn = 2e5"}},
+      {"spacing1", "replicas", {}},
+      {"spacing025", "replicas", {}},
+      {"thick2", "default", {"2 d thick", "1 d thick"}},
+      {"thick4", "default", {"4 d thick", "1 d thick"}},
+      {"ellcentres", "default", {"centres 4.62 d", "envelope 4.62 d"}},
+      {"seeds", "default", {"other seeds", "the grid's seed"}},
+      {"pair2d", "default", {"2d kernel, in.silo now", "stock kernel, earlier"}}};
   return v;
 }
 
@@ -178,29 +190,43 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
   const std::string excluded = left_out.str().empty() ? "    (none)" : code_block(left_out.str());
 
   auto variant = [results = p.results, runs, fits, g, sel](const std::string &name) {
-    const auto labels = variant_labels().find(name);
-    if (labels == variant_labels().end())
+    const auto v = std::find_if(variants().begin(), variants().end(),
+                                [&](const Variant &x) { return x.name == name; });
+    if (v == variants().end() || v->labels.variant.empty())
       throw csd::InputError("report.md.in shows an unknown variant " + name +
-                            " (add it to variant_labels() in report_reproduction.cpp).");
+                            " (add it and its labels to variants() in report_reproduction.cpp).");
     const std::string file = results + "/runs-" + name + ".csv";
     if (!committed(file)) return "(no runs-" + name + ".csv committed yet)";
-    return csd::variant_tables(csd::read_runs(file), runs, fits, labels->second, g, sel);
+    return csd::variant_tables(csd::read_runs(file), runs, fits, v->labels, g, sel);
   };
-  return {{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
-          {"CSD_TABLE", fixed(table.str())},
-          {"CHECK", fixed(csd::fit_check_table(fits))},
-          {"EXCLUDED", fixed(excluded)},
-          {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},
-          {"RATIO", fixed(csd::run_csd_tables(runs, shapes, g, sel))},
-          {"WBAND", fixed(csd::loading_band_table(fits))},
-          {"BEVERLOO", fixed(beverloo(runs, p.plot))},
-          {"VARIANT", variant},
-          {"WIDTH", fixed(width)},
-          {"REPLICAS", fixed(replicas(p.results, g, sel))},
-          {"PAIR2D_IDENTITY", fixed(pair2d_identity(p.results + "/pair2d-identity.csv"))},
-          {"SNAPSHOTS", fixed(snapshots(p.results))},
-          {"FIGS_VS_L", fixed(figure_links(vs_L, p.figs, "q_dfdt_vs_L"))},
-          {"FIGS_CSD_VS_L", fixed(figure_links(csd_vs_L, p.figs, "csd_vs_L"))}};
+  // the verdict table (results/causes.csv): the default runs, then every committed variant
+  std::vector<csd::VariantRuns> cause_runs = {{"default", "", runs}};
+  for (const auto &v : variants())
+    if (committed(p.results + "/runs-" + v.name + ".csv"))
+      cause_runs.push_back(
+          {v.name, v.base, csd::read_runs(p.results + "/runs-" + v.name + ".csv")});
+  const auto causes = csd::cause_rows(cause_runs, g, sel);
+  {
+    std::ofstream csv = open_for_writing(p.results + "/causes.csv");
+    csd::write_causes_csv(csv, causes);
+  }
+  csd::Renderers r = csd::cause_renderers(causes);
+  r.insert({{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
+            {"CSD_TABLE", fixed(table.str())},
+            {"CHECK", fixed(csd::fit_check_table(fits))},
+            {"EXCLUDED", fixed(excluded)},
+            {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},
+            {"RATIO", fixed(csd::run_csd_tables(runs, shapes, g, sel))},
+            {"WBAND", fixed(csd::loading_band_table(fits))},
+            {"BEVERLOO", fixed(beverloo(runs, p.plot))},
+            {"VARIANT", variant},
+            {"WIDTH", fixed(width)},
+            {"REPLICAS", fixed(replicas(p.results, g, sel))},
+            {"PAIR2D_IDENTITY", fixed(pair2d_identity(p.results + "/pair2d-identity.csv"))},
+            {"SNAPSHOTS", fixed(snapshots(p.results))},
+            {"FIGS_VS_L", fixed(figure_links(vs_L, p.figs, "q_dfdt_vs_L"))},
+            {"FIGS_CSD_VS_L", fixed(figure_links(csd_vs_L, p.figs, "csd_vs_L"))}});
+  return r;
 }
 
 } // namespace csdcli
