@@ -81,25 +81,16 @@ std::string figure_links(const std::vector<std::string> &files, const std::strin
 }
 
 /* ---------------------------------------------------------------------- */
-// A column of one record of a CSV file, or ParseError naming the file.
-const std::string &column(const std::map<std::string, std::string> &rec, const std::string &name,
-                          const std::string &path) {
-  const auto it = rec.find(name);
-  if (it == rec.end())
-    throw csd::ParseError(path, 0, "the table has no column " + name + ": regenerate it.");
-  return it->second;
-}
-
-/* ---------------------------------------------------------------------- */
 // The pair2d check (pair2d-identity.csv): per scene, how many rows of its series are the same.
 std::string pair2d_identity(const std::string &path) {
+  const auto t = csd::read_csv(path);
+  const std::size_t scene = t.column("scene"), same = t.column("identical_rows"),
+                    rows = t.column("rows"), header = t.column("header_identical");
   std::string out;
-  for (const auto &rec : csd::read_csv_records(path)) {
-    const std::string &header = column(rec, "header_identical", path);
-    out += fmt::format("* {}: {} of {} rows identical{}\n", column(rec, "scene", path),
-                       column(rec, "identical_rows", path), column(rec, "rows", path),
-                       header != "" && header != "0" ? ", and the header" : "; the headers differ");
-  }
+  for (const auto &r : t.rows)
+    out += fmt::format("* {}: {} of {} rows identical{}\n", r[scene], r[same], r[rows],
+                       r[header] != "" && r[header] != "0" ? ", and the header"
+                                                           : "; the headers differ");
   return out;
 }
 

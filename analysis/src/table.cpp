@@ -516,29 +516,4 @@ void write_left_out(std::ostream &os, const ShapeFit &f) {
     fmt::print(os, "{}: no C_SD, every run was left out (--min-grains)\n", f.shape);
 }
 
-/* ---------------------------------------------------------------------- */
-// The records of a CSV file, by the header's names.
-std::vector<std::map<std::string, std::string>> read_csv_records(const std::string &path) {
-  std::ifstream in(path);
-  std::string line;
-  if (!in || !std::getline(in, line))
-    throw ParseError(path, 0, "the file cannot be read or has no header line; check the path.");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  const auto header = csv_fields(line);
-  std::vector<std::map<std::string, std::string>> out;
-  for (std::size_t lineno = 2; std::getline(in, line); ++lineno) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const auto f = csv_fields(line);
-    if (f.size() != header.size())
-      throw ParseError(path, lineno,
-                       "the row has " + std::to_string(f.size()) + " fields, the header " +
-                           std::to_string(header.size()) + "; repair the table.");
-    auto &rec = out.emplace_back();
-    for (std::size_t i = 0; i < f.size(); ++i)
-      rec[header[i]] = f[i];
-  }
-  return out;
-}
-
 } // namespace csd

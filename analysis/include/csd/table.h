@@ -80,11 +80,6 @@ std::string pm(double v, double e);
 // ("circle: left out SOURCE: REASON"), and that it has no C_SD when every run was.
 void write_left_out(std::ostream &os, const ShapeFit &fit);
 
-// The rows of a CSV file with a header (quoted fields as write_runs_csv writes them), each as
-// column name -> text. Throws ParseError naming the file and line for a row whose number of
-// fields is not the header's, or a file that cannot be read or has no header.
-std::vector<std::map<std::string, std::string>> read_csv_records(const std::string &path);
-
 // The label of a shape in shapes() ("Inverted triangle", "Bar (short $6d$ width)"), else its name.
 std::string shape_label(const std::string &shape);
 

@@ -72,14 +72,3 @@ TEST(ReportTables, BarWidth) {
                                      "|---|---|---|\n| 6 | 0.250 ± 0.010 | 0.286 ± 0.014 |\n"
                                      "| 8 | 0.300 ± 0.020 | - |\n");
 }
-
-// The CSV records by column name, quoted fields unquoted.
-TEST(ReportTables, CsvRecords) {
-  const std::string path = testing::TempDir() + "records.csv";
-  std::ofstream(path) << "scene,rows\n\"a,b\",12\nc,3\n";
-  const auto recs = csd::read_csv_records(path);
-  ASSERT_EQ(recs.size(), 2u);
-  EXPECT_EQ(recs[0].at("scene"), "a,b");
-  EXPECT_EQ(recs[1].at("rows"), "3");
-  std::remove(path.c_str());
-}
