@@ -116,7 +116,7 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
     }
     any_obstacle = any_obstacle || r.meta.shape != kUnknownShape;
     if (r.meta.shape != kUnknownShape && // as the C_SD fit: no unknown shape, no early clogs
-        r.Q * (r.tmax - r.tmin) >= sel.min_window_grains)
+        !sel.too_few_grains(r))
       by[r.meta.shape][r.meta.W].push_back(&r);
   }
   if (!any_obstacle)
@@ -245,40 +245,12 @@ std::vector<std::string> plot_csd_vs_L(const std::vector<RunRow> &runs,
 std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const FitSelection &sel) {
-  struct Point {
-    double width, csd, err;
-  };
-  // bar C_SD of a set of runs, by width
-  auto bars = [&](const std::vector<RunRow> &rs) {
-    std::vector<Point> pts;
-    for (const auto &f : fit_by_shape(rs, g, sel))
-      if (const auto w = bar_width(f.shape); w && !f.sources.empty())
-        pts.push_back({*w, f.origin.slope, f.origin.slope_err});
-    std::sort(pts.begin(), pts.end(),
-              [](const Point &a, const Point &b) { return a.width < b.width; });
-    return pts;
-  };
-  std::map<double, std::vector<RunRow>> byW;
-  for (const auto &r : runs)
-    if (bar_width(r.meta.shape)) byW[r.meta.W].push_back(r);
-  std::vector<std::pair<std::string, std::vector<Point>>> series;
-  for (const auto &[W, rs] : byW) {
-    std::ostringstream t;
-    t << "W = " << W << " d";
-    series.emplace_back(t.str(), bars(rs));
-  }
-  if (byW.size() > 1) series.emplace_back("all W", bars(runs));
+  const std::vector<WidthSeries> series = csd_vs_bar_width(runs, g, sel);
+  if (series.empty()) return {};
   std::set<double> widths;
-  for (const auto &[t, pts] : series)
-    for (const auto &p : pts)
+  for (const auto &s : series)
+    for (const auto &p : s.points)
       widths.insert(p.width);
-  if (widths.size() < 2) return {};
-
-  std::vector<Point> paper;
-  for (double w : widths)
-    if (const auto p = paper_csd("bar" + std::to_string(static_cast<int>(w))))
-      paper.push_back({w, p->simulation, p->simulation_err});
-  series.emplace_back("paper (simulation)", paper);
   const std::string dat = stem + ".dat";
   std::ostringstream b;
   b << "set grid\nset key left top\nset xlabel 'bar width (d)'\nset ylabel 'C_{SD}'\n"
@@ -287,8 +259,8 @@ std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g
     auto o = open_out(join(opt.outdir, dat));
     o << "# width C_SD C_SD_err, one block per series\n";
     for (std::size_t i = 0; i < series.size(); ++i) {
-      o << "# " << series[i].first << "\n";
-      for (const auto &p : series[i].second)
+      o << "# " << series[i].title << "\n";
+      for (const auto &p : series[i].points)
         o << p.width << " " << p.csd << " " << p.err << "\n";
       o << "\n\n";
       // side by side: each series shifted by 0.1 d so the error bars do not hide each other
@@ -296,7 +268,7 @@ std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g
           0.1 * (static_cast<double>(i) - 0.5 * static_cast<double>(series.size() - 1));
       b << (i ? ", " : "") << "'" << dat << "' index " << i << " u ($1+" << dx
         << "):2:3 w yerrorlines pt " << (i + 1 == series.size() ? 6 : 7) << " lc " << i + 1
-        << " t '" << series[i].first << "'";
+        << " t '" << series[i].title << "'";
     }
   }
   return gnuplot_figure(stem, b.str(), "800,600", opt);
@@ -320,6 +292,92 @@ std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
     << "' u 1:3 w lp t 'Q', '' u 1:4 w lp t 'dF/dt', '' u 1:5 w lp dt 2 t "
        "'dF/dt (naive OLS)'";
   return gnuplot_figure(stem, b.str(), "800,600", opt);
+}
+
+namespace {
+
+/* ---------------------------------------------------------------------- */
+// How many points the curves have in all; throws AnalysisError for a curve whose x and y differ
+// in length.
+std::size_t curve_points(const std::vector<const Curve *> &curves) {
+  std::size_t n = 0;
+  for (const Curve *c : curves) {
+    if (c->x.size() != c->y.size())
+      throw AnalysisError("The curve '" + c->title + "' has " + std::to_string(c->x.size()) +
+                          " x values but " + std::to_string(c->y.size()) + " y values.");
+    n += c->x.size();
+  }
+  return n;
+}
+
+/* ---------------------------------------------------------------------- */
+// Writes the curves into the data file `path` as gnuplot data sets (index 0, 1, ...: two blank
+// lines between them), each headed by its title.
+void write_curves(const std::string &path, const std::vector<const Curve *> &curves) {
+  auto o = open_out(path);
+  for (const Curve *c : curves) {
+    o << "# " << c->title << "\n";
+    for (std::size_t i = 0; i < c->x.size(); ++i)
+      o << c->x[i] << " " << c->y[i] << "\n";
+    o << "\n\n";
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// A gnuplot string literal: single-quoted, a quote inside doubled.
+std::string gp_quote(const std::string &s) {
+  std::string q = "'";
+  for (char c : s)
+    q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+} // namespace
+
+/* ---------------------------------------------------------------------- */
+// The relative error of dF/dt of each run against its analysed span.
+std::vector<std::string> plot_error_vs_span(const std::vector<Curve> &runs, const std::string &stem,
+                                            const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  std::vector<const Curve *> all;
+  for (const auto &c : runs)
+    all.push_back(&c);
+  if (curve_points(all) == 0) return {};
+  write_curves(join(opt.outdir, dat), all);
+  std::ostringstream b;
+  b << "set logscale xy\nset grid\n"
+       "set xlabel 'analysed discharge span (time units sqrt(d/g); cost: steps = span / dt)' "
+       "noenhanced\nset ylabel 'relative standard error of dF/dt' noenhanced\nplot ";
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    b << (i ? ", " : "") << gp_quote(i ? "" : dat) << " index " << i << " u 1:2 w lp t "
+      << gp_quote(runs[i].title) << " noenhanced";
+  return gnuplot_figure(stem, b.str(), "900,600", opt);
+}
+
+/* ---------------------------------------------------------------------- */
+// The C_SD error of each shape's fits against their core-hours, with the target.
+std::vector<std::string> plot_error_vs_core(const std::vector<Curve> &soft,
+                                            const std::vector<Curve> &stiff, double target,
+                                            const std::string &stem, const PlotOptions &opt) {
+  const std::string dat = stem + ".dat";
+  std::vector<const Curve *> all;
+  for (const auto &c : soft)
+    all.push_back(&c);
+  for (const auto &c : stiff)
+    all.push_back(&c);
+  if (curve_points(all) == 0) return {};
+  write_curves(join(opt.outdir, dat), all);
+  std::ostringstream b;
+  b << std::setprecision(6)
+    << "set logscale xy\nset grid\nset key outside right\n"
+       "set xlabel 'core-hours spent (runs of the shape, mean wall time each)' noenhanced\n"
+       "set ylabel 'C_SD error of the fit' noenhanced\nplot ";
+  for (std::size_t i = 0; i < all.size(); ++i)
+    b << gp_quote(i ? "" : dat) << " index " << i << " u 1:2 w lp"
+      << (i < soft.size() ? "" : " lw 2 dt 2") << " t " << gp_quote(all[i]->title)
+      << " noenhanced, ";
+  b << target << " w l lc rgb 'black' dt 3 t '+-" << target << "' noenhanced";
+  return gnuplot_figure(stem, b.str(), "900,600", opt);
 }
 
 std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,

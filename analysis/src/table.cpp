@@ -1,6 +1,10 @@
 #include "csd/table.h"
 
 #include "csd/errors.h"
+#include "csd/lines.h"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
 
 #include <algorithm>
 #include <cmath>
@@ -348,6 +352,53 @@ std::vector<RunRow> read_all_runs(const std::vector<std::string> &paths) {
   return rows;
 }
 
+/* ---------------------------------------------------------------------- */
+// Index of a column by its header name.
+std::size_t CsvTable::column(const std::string &name) const {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it != columns.end()) return static_cast<std::size_t>(it - columns.begin());
+  std::string have;
+  for (const auto &c : columns)
+    have += (have.empty() ? "" : ", ") + c;
+  throw ParseError(path, 1, "the table has no column '" + name + "' (it has " + have + ").");
+}
+
+/* ---------------------------------------------------------------------- */
+// One cell as a finite number.
+double CsvTable::number(std::size_t row, std::size_t col) const {
+  return parse_number(rows.at(row).at(col), path, lines.at(row), col + 1);
+}
+
+/* ---------------------------------------------------------------------- */
+// A comma-separated table with a header, as text cells.
+CsvTable read_csv(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw ParseError(path, 0, "cannot open the file; check the path.");
+  CsvTable t;
+  t.path = path;
+  std::string line;
+  std::size_t lineno = 0;
+  const auto next = [&] {
+    if (!std::getline(in, line)) return false;
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!next() || line.empty()) throw ParseError(path, 0, "the file has no header line.");
+  t.columns = csv_fields(line);
+  while (next()) {
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    auto f = csv_fields(line);
+    if (f.size() != t.columns.size())
+      throw ParseError(path, lineno,
+                       "the row has " + std::to_string(f.size()) + " cells, the header " +
+                           std::to_string(t.columns.size()) + ".");
+    t.rows.push_back(std::move(f));
+    t.lines.push_back(lineno);
+  }
+  return t;
+}
+
 json shapes_json(const std::vector<ShapeFit> &fits) {
   json out = json::object();
   for (const auto &f : fits) {
@@ -452,6 +503,21 @@ void write_shapes_markdown(std::ostream &os, const std::vector<ShapeFit> &fits) 
     os << "| " << shape_label(f.shape) << " (not in the paper) | - | - | " << fmt(f.origin.slope, 3)
        << " ± " << fmt(f.origin.slope_err, 2) << " | " << f.sources.size() << " | - | - |\n";
   }
+}
+
+/* ---------------------------------------------------------------------- */
+// A value with its error to 4 and 2 significant digits.
+std::string pm(double v, double e) {
+  return fmt::format("{:.4g} +- {:.2g}", v, e);
+}
+
+/* ---------------------------------------------------------------------- */
+// The fit's left-out runs, one line each, and the line saying it has no C_SD if so.
+void write_left_out(std::ostream &os, const ShapeFit &f) {
+  for (const auto &e : f.excluded)
+    fmt::print(os, "{}: left out {}: {}\n", f.shape, e.source, e.reason);
+  if (f.sources.empty())
+    fmt::print(os, "{}: no C_SD, every run was left out (--min-grains)\n", f.shape);
 }
 
 } // namespace csd

@@ -37,9 +37,6 @@ std::vector<std::string> plot_vs_L(const std::vector<RunRow> &runs, const std::s
 std::vector<std::string> plot_csd(const std::vector<RunRow> &runs,
                                   const std::vector<ShapeFit> &fits, double g,
                                   const std::string &stem, const PlotOptions &opt);
-// C_SD of the bars (shapes bar<N>) against their width N d: one series per exit width W and one
-// over all runs together (each a `fit_by_shape` of those runs), beside the paper's simulation
-// values. Returns no files when fewer than two bar widths have a fit.
 // Per-run C_SD = |dF/dt| / (g Q_mass) against L, one point set per exit width, with the C_SD
 // model the data chose (csd/csdmodel.h) drawn for each width; one figure per shape with 2 or more
 // runs in its fit.
@@ -47,6 +44,8 @@ std::vector<std::string> plot_csd_vs_L(const std::vector<RunRow> &runs,
                                        const std::vector<ShapeFit> &fits, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const CsdModelOptions &mo = {});
+// C_SD of the bars against their width, the series of csd_vs_bar_width (csd/csdfit.h). Returns no
+// files when fewer than two bar widths have a fit.
 std::vector<std::string> plot_vs_width(const std::vector<RunRow> &runs, double g,
                                        const std::string &stem, const PlotOptions &opt,
                                        const FitSelection &sel = {});
@@ -57,6 +56,23 @@ std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
 // Relative errors of Q and dF/dt against analysed span (the .dat also holds the wall time).
 std::vector<std::string> plot_convergence(const std::vector<SpanPoint> &pts,
                                           const std::string &stem, const PlotOptions &opt);
+
+// One line of a figure: its title in the key and its points.
+struct Curve {
+  std::string title;
+  std::vector<double> x, y;
+};
+
+// The stability study's relative standard error of dF/dt against the analysed span of simulated
+// time (sqrt(d/g)), one line per run, on log scales. No files when no run has a point.
+std::vector<std::string> plot_error_vs_span(const std::vector<Curve> &runs, const std::string &stem,
+                                            const PlotOptions &opt);
+// C_SD error of a fit against the core-hours its runs took, one line per shape: `soft` thin and
+// `stiff` thick and dashed (two stiffnesses of the same shapes), with the target error as a
+// horizontal line, on log scales. No files when no shape has a point.
+std::vector<std::string> plot_error_vs_core(const std::vector<Curve> &soft,
+                                            const std::vector<Curve> &stiff, double target,
+                                            const std::string &stem, const PlotOptions &opt);
 
 // Avalanche sizes: the survival function P(S >= s) of each scene on a log scale (stem_survival),
 // and <s> against L for each shape and W with the no-obstacle value as a line (stem_vs_L).
