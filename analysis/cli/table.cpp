@@ -1,6 +1,7 @@
 // csd table: per-run and per-shape tables from per-run results.
 #include "table.h"
 
+#include "csd/collect.h"
 #include "csd/table.h"
 
 #include <ostream>
@@ -17,12 +18,17 @@ CLI::App *add_table(CLI::App &app, TableOptions &opt) {
       ->check(CLI::IsMember({"markdown", "csv", "json"}));
   c->add_flag("--si", opt.si, "SI units for the per-run table");
   c->add_flag("--shapes", opt.shapes, "the per-shape C_SD table instead");
+  c->add_option("--clogged-from", opt.clogged_from,
+                 "set each run's clogged from its scene's status in this scenes.tsv (collect.sh's; "
+                 "for tables written before csd told a clog from an empty silo)")
+      ->check(CLI::ExistingFile);
   add_output_option(c, opt.out);
   return c;
 }
 
 int cmd_table(const TableOptions &opt) {
-  const auto rows = csd::read_all_runs(opt.runs.files);
+  auto rows = csd::read_all_runs(opt.runs.files);
+  if (!opt.clogged_from.empty()) csd::clogged_from_scenes(rows, opt.clogged_from);
   std::ofstream file;
   std::ostream &os = output(opt.out, file);
   if (opt.shapes) {

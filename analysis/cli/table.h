@@ -15,6 +15,7 @@ struct TableOptions {
   bool si = false;
   bool shapes = false; // the per-shape C_SD table instead of the per-run one
   std::string out;     // "" = stdout
+  std::string clogged_from; // a scenes.tsv whose statuses set the rows' clogged ("" = keep)
 };
 
 // Registers `table` on app, filling opt when parsed.

@@ -87,4 +87,27 @@ std::string merge_tables(const std::string &old, const std::string &update, char
   return out;
 }
 
+/* ---------------------------------------------------------------------- */
+void clogged_from_scenes(std::vector<RunRow> &rows, const std::string &scenes_tsv_path) {
+  std::ifstream in(scenes_tsv_path);
+  if (!in) throw ParseError(scenes_tsv_path, 0, "the file cannot be opened.");
+  std::map<std::string, std::string> status;
+  std::string line;
+  std::getline(in, line); // header
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    std::istringstream s(line);
+    std::string scene, st;
+    if (!std::getline(s, scene, '\t') || !std::getline(s, st, '\t'))
+      throw ParseError(scenes_tsv_path, n, "a row needs a scene and a status (tab-separated).");
+    status[scene] = st;
+  }
+  for (auto &r : rows) {
+    const auto it = status.find(r.source);
+    if (it == status.end())
+      throw InputError(scenes_tsv_path + " has no scene " + r.source +
+                       ", so whether it clogged is unknown: give the scenes table of its runs.");
+    r.clogged = it->second == "clogged";
+  }
+}
+
 } // namespace csd

@@ -2,6 +2,8 @@
 // status of each scene, and tables merged by their key so that runs over several sessions add up.
 #pragma once
 
+#include "csd/run.h"
+
 #include <string>
 #include <vector>
 
@@ -22,5 +24,12 @@ std::string scenes_tsv(const std::vector<std::string> &runs_dirs);
 // InputError naming `old_path` when the headers differ.
 std::string merge_tables(const std::string &old, const std::string &update, char sep,
                          const std::string &old_path);
+
+// Sets the `clogged` of each row from its scene's status in a scenes_tsv table (in.silo's own
+// verdict: "clogged", else the silo ran empty or the run was stopped), the rows keyed by their
+// source (the scene's name, as collect.sh writes it). For the committed rows of tables written
+// before csd told a clog from an empty silo (their series are gone, so csd cannot decide).
+// Throws InputError naming a row whose scene the table does not hold.
+void clogged_from_scenes(std::vector<RunRow> &rows, const std::string &scenes_tsv_path);
 
 } // namespace csd

@@ -38,3 +38,23 @@ TEST(Collect, ScenesTsv) {
                                                   "b_W6\tempty\t99\t1700\t200\t1\t77.5\n");
   fs::remove_all(runs);
 }
+
+// clogged from the scenes' statuses: only "clogged" is a clog; a scene not in the table is an
+// error that names it.
+TEST(Collect, CloggedFromScenes) {
+  csdtest::TempFile tsv(std::string(csd::kScenesHeader) + "\n" +
+                            "a_W6_L1.6_s1\tclogged\t3.5\t10\t1890\t1\t12\n"
+                            "b_W6_L7.9_s2\tempty\t200\t1700\t200\t3\t90\n",
+                        ".tsv");
+  std::vector<csd::RunRow> rows(2);
+  rows[0].source = "a_W6_L1.6_s1";
+  rows[1].source = "b_W6_L7.9_s2";
+  rows[1].clogged = true; // the old rule's verdict on a silo that ran empty
+  csd::clogged_from_scenes(rows, tsv.path());
+  EXPECT_TRUE(rows[0].clogged);
+  EXPECT_FALSE(rows[1].clogged);
+  rows.resize(3);
+  rows[2].source = "c_W4_L3.2_s3";
+  expect_error<csd::InputError>([&] { csd::clogged_from_scenes(rows, tsv.path()); },
+                                {"has no scene c_W4_L3.2_s3"});
+}
