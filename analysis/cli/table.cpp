@@ -19,8 +19,8 @@ CLI::App *add_table(CLI::App &app, TableOptions &opt) {
   c->add_flag("--si", opt.si, "SI units for the per-run table");
   c->add_flag("--shapes", opt.shapes, "the per-shape C_SD table instead");
   c->add_option("--clogged-from", opt.clogged_from,
-                 "set each run's clogged from its scene's status in this scenes.tsv (collect.sh's; "
-                 "for tables written before csd told a clog from an empty silo)")
+                "set each run's clogged from its scene's status in this scenes.tsv (collect.sh's; "
+                "for tables written before csd told a clog from an empty silo)")
       ->check(CLI::ExistingFile);
   add_output_option(c, opt.out);
   return c;

@@ -13,8 +13,8 @@ struct TableOptions {
   RunTables runs;
   std::string format = "markdown"; // markdown, csv or json
   bool si = false;
-  bool shapes = false; // the per-shape C_SD table instead of the per-run one
-  std::string out;     // "" = stdout
+  bool shapes = false;      // the per-shape C_SD table instead of the per-run one
+  std::string out;          // "" = stdout
   std::string clogged_from; // a scenes.tsv whose statuses set the rows' clogged ("" = keep)
 };
 
