@@ -42,13 +42,7 @@ CLI::App *add_causes(CLI::App &app, CausesOptions &opt) {
       "scenes), beside the paper's simulation value with the difference in combined sigma");
   c->add_option("variants", opt.variants, "NAME=FILE or NAME=FILE:BASE, the default first")
       ->required();
-  c->add_option("--g", opt.runs.g, "gravity in the input's units (1 in reduced units)")
-      ->capture_default_str()
-      ->check(kPositive);
-  c->add_option("--min-grains", opt.runs.sel.min_window_grains,
-                "leave out of the fits the runs whose window discharged fewer grains")
-      ->capture_default_str()
-      ->check(kNonNegative);
+  add_fit_selection(c, opt.runs);
   add_format_flags(c, opt.format, {{Format::csv, "CSV (docs/results/causes.csv)"}});
   add_output_option(c, opt.out);
   return c;

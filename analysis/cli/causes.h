@@ -12,7 +12,7 @@ namespace csdcli {
 
 struct CausesOptions {
   std::vector<std::string> variants; // NAME=FILE or NAME=FILE:BASE, the default first
-  RunTables runs;                    // its files unused: the variants name them
+  RunTables runs;                    // --g, --min-grains (the variants name the files)
   Format format = Format::text;      // text: Markdown
   std::string out;                   // "" = stdout
 };

@@ -81,8 +81,7 @@ CLI::Option *add_run_files(CLI::App *app, std::vector<std::string> &files,
   return app->add_option("runs", files, help)->required();
 }
 
-CLI::Option *add_run_tables(CLI::App *app, RunTables &t) {
-  auto *files = add_run_files(app, t.files);
+void add_fit_selection(CLI::App *app, RunTables &t) {
   app->add_option("--g", t.g, "gravity in the input's units (1 in reduced units)")
       ->capture_default_str()
       ->check(kPositive);
@@ -91,6 +90,11 @@ CLI::Option *add_run_tables(CLI::App *app, RunTables &t) {
                   "grains (runs that clogged soon after the opening); 0 keeps every run")
       ->capture_default_str()
       ->check(kNonNegative);
+}
+
+CLI::Option *add_run_tables(CLI::App *app, RunTables &t) {
+  auto *files = add_run_files(app, t.files);
+  add_fit_selection(app, t);
   return files;
 }
 

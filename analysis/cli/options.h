@@ -58,6 +58,8 @@ struct RunTables {
 };
 CLI::Option *add_run_files(CLI::App *app, std::vector<std::string> &files,
                            const std::string &help = "per-run CSV or JSON files");
+// --g and --min-grains.
+void add_fit_selection(CLI::App *app, RunTables &t);
 // The files, --g and --min-grains.
 CLI::Option *add_run_tables(CLI::App *app, RunTables &t);
 

@@ -46,7 +46,7 @@ CLI::App *add_report(CLI::App &app, ReportOptions &opt) {
       ->check(CLI::ExistingDirectory);
   add_plot_options(c, opt.plot, "--figs",
                    "write the figures here (default: docs/NAME/figs, emptied first; docs/stability "
-                   "for stability)");
+                   "for stability; a directory given here is not emptied)");
   return c;
 }
 
@@ -63,7 +63,8 @@ int cmd_report(const ReportOptions &opt) {
   fs::create_directories(figs);
   plot.dir = fs::relative(figs, opt.docs).generic_string();
   fs::current_path(opt.docs);
-  if (report.own_figs) // only what this build draws
+  // only what this build draws; a directory given with --figs is the user's and keeps its files
+  if (report.own_figs && opt.plot.dir.empty())
     for (const auto &f : fs::directory_iterator(plot.dir))
       if (f.is_regular_file()) fs::remove(f.path());
   p.figs = plot.dir;

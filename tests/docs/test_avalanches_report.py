@@ -10,19 +10,7 @@ import subprocess
 import sys
 import tempfile
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CSD = os.environ.get("SILO_CSD") or shutil.which("csd")
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        sys.exit(1)
-
-
-def read(path):
-    with open(path) as f:
-        return f.read()
+from docs_check import CSD, REPO, check, read
 
 
 def test_report_regenerates(tmp):

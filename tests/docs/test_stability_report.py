@@ -10,21 +10,10 @@ import subprocess
 import sys
 import tempfile
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-CSD = os.environ.get("SILO_CSD") or shutil.which("csd")
+from docs_check import CSD, REPO, check, read
+
 OUTPUTS = ["stability.md", "stability/budget.json", "stability/budget_kn2e8.json",
            "stability/error_vs_core.csv", "stability/error_vs_core_kn2e8.csv"]
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        sys.exit(1)
-
-
-def read(path):
-    with open(path) as f:
-        return f.read()
 
 
 def test_report_regenerates(tmp):
