@@ -57,7 +57,10 @@ one() { # output csv, output tsv, runs dirs...
   "$csd" scenes "$@" -o "$tmp/tsv"
   [[ ${#csvs[@]} -gt 0 ]] || { echo "collect.sh: no scene.run.csv under $*" >&2; exit 2; }
   "$csd" table "${csvs[@]}" --format csv |
-    sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' > "$tmp/csv"
+    sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' > "$tmp/named.csv"
+  # clogged from in.silo's verdict, which also sees an arch over the exit that holds the last
+  # grains (csd sees only the count)
+  "$csd" table "$tmp/named.csv" --format csv --clogged-from "$tmp/tsv" -o "$tmp/csv"
   merge "$csv" "$tmp/csv"
   merge "$tsv" "$tmp/tsv" --tsv
   echo "collect.sh: $csv ($(($(wc -l < "$csv") - 1)) runs, ${#csvs[@]} from $*), $tsv" >&2

@@ -39,7 +39,9 @@ done
 shopt -s nullglob
 csvs=("$tmp"/*/run.csv)
 [[ ${#csvs[@]} -gt 0 ]] || { echo "reanalyse.sh: no finished scene under $runs" >&2; exit 2; }
-# the sources by scene, not by path, as collect.sh names them
+# the sources by scene, not by path, and clogged from in.silo's verdict, as collect.sh has them
 "$csd" table "${csvs[@]}" --format csv | sed -E 's#^"?/[^,]*/([^/,]+)/scene\.series\.txt"?,#\1,#' \
-  > "$out"
+  > "$tmp/named.csv"
+"$csd" scenes "$runs" -o "$tmp/scenes.tsv"
+"$csd" table "$tmp/named.csv" --format csv --clogged-from "$tmp/scenes.tsv" -o "$out"
 echo "reanalyse.sh: docs/results/runs-$name.csv (${#csvs[@]} runs from $runs, csd run $*)" >&2

@@ -27,8 +27,10 @@ std::string merge_tables(const std::string &old, const std::string &update, char
 
 // Sets the `clogged` of each row from its scene's status in a scenes_tsv table (in.silo's own
 // verdict: "clogged", else the silo ran empty or the run was stopped), the rows keyed by their
-// source (the scene's name, as collect.sh writes it). For the committed rows of tables written
-// before csd told a clog from an empty silo (their series are gone, so csd cannot decide).
+// source (the scene's name, as collect.sh writes it). collect.sh takes every table's clogged from
+// there: in.silo also calls a stall a clog when grains rest over the exit gap (an arch holding
+// the last grains), which the series does not show; and the committed rows of tables written
+// before csd told a clog from an empty silo have no series left to decide from.
 // Throws InputError naming a row whose scene the table does not hold.
 void clogged_from_scenes(std::vector<RunRow> &rows, const std::string &scenes_tsv_path);
 
