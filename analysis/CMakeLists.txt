@@ -22,6 +22,7 @@ add_library(csd STATIC
   src/series.cpp
   src/stream.cpp
   src/fit.cpp
+  src/hinge.cpp
   src/window.cpp
   src/run.cpp
   src/shapes.cpp

@@ -1,7 +1,7 @@
 #include "csd/window.h"
 
 #include "csd/errors.h"
-#include "csd/fit.h"
+#include "csd/hinge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -70,80 +70,6 @@ std::size_t clog_end(const Series &s, std::size_t b, std::size_t e, double clog_
   return e;
 }
 
-// Broken-line fit y = a + b t + c max(0, t - t_j) over [b, e), best break j in [jlo, jhi)
-// (offsets from b); se_c is the standard error of c, inflated by the residuals' tau_int. y is
-// the load F or the discharged count.
-struct Hinge {
-  bool found = false;
-  std::size_t j = 0;
-  double a = 0, b = 0, c = 0, se_c = INFINITY;
-};
-
-Hinge hinge_fit(const Series &s, const std::vector<double> &ys, std::size_t b, std::size_t e,
-                std::size_t jlo, std::size_t jhi) {
-  Hinge best;
-  const std::size_t n = e - b;
-  const double t0 = s.t[b];
-  // Suffix sums (t centred on t0 for accuracy) give every candidate's normal equations in O(1).
-  std::vector<double> S0(n + 1, 0), S1(n + 1, 0), S2(n + 1, 0), Sy(n + 1, 0), Sty(n + 1, 0);
-  double syy = 0;
-  for (std::size_t k = n; k-- > 0;) {
-    const double t = s.t[b + k] - t0, y = ys[b + k];
-    S0[k] = S0[k + 1] + 1;
-    S1[k] = S1[k + 1] + t;
-    S2[k] = S2[k + 1] + t * t;
-    Sy[k] = Sy[k + 1] + y;
-    Sty[k] = Sty[k + 1] + t * y;
-    syy += y * y;
-  }
-  double best_sse = INFINITY, best_cc = 0;
-  for (std::size_t j = jlo; j < jhi && j < n; ++j) {
-    const double tj = s.t[b + j] - t0;
-    const double h1 = S1[j] - tj * S0[j], h2 = S2[j] - 2 * tj * S1[j] + tj * tj * S0[j];
-    const double th = S2[j] - tj * S1[j], yh = Sty[j] - tj * Sy[j];
-    // Normal equations A p = v for p = (a, b, c), regressors (1, t, h); Cramer's rule.
-    const double A[3][3] = {{S0[0], S1[0], h1}, {S1[0], S2[0], th}, {h1, th, h2}};
-    const double v[3] = {Sy[0], Sty[0], yh};
-    auto det3 = [](const double M[3][3]) {
-      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-    };
-    const double det = det3(A);
-    if (!(std::fabs(det) > 0)) continue;
-    double p[3];
-    for (int col = 0; col < 3; ++col) {
-      double M[3][3];
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c)
-          M[r][c] = c == col ? v[r] : A[r][c];
-      p[col] = det3(M) / det;
-    }
-    const double sse = syy - (p[0] * v[0] + p[1] * v[1] + p[2] * v[2]);
-    if (sse < best_sse) {
-      best_sse = sse;
-      best_cc = (A[0][0] * A[1][1] - A[0][1] * A[1][0]) / det; // (A^-1)_cc
-      best.found = true;
-      best.j = j;
-      best.a = p[0];
-      best.b = p[1];
-      best.c = p[2];
-    }
-  }
-  if (!best.found) return best;
-  // The broken line's own residuals: their correlation time inflates the naive error of c.
-  std::vector<double> res(n);
-  const double tj = s.t[b + best.j] - t0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = s.t[b + k] - t0;
-    res[k] = ys[b + k] - (best.a + best.b * t + best.c * std::max(0.0, t - tj));
-  }
-  const double tau = integrated_autocorr_time(autocorrelation(res)).tau;
-  const double sigma2 = std::max(best_sse, 0.0) / static_cast<double>(n - 3);
-  best.se_c = std::sqrt(sigma2 * best_cc * tau);
-  return best;
-}
-
 std::size_t min_segment(std::size_t n, const WindowOptions &opt) {
   return std::max<std::size_t>(10, static_cast<std::size_t>(opt.min_tail_fraction * double(n)));
 }
@@ -153,7 +79,7 @@ std::size_t min_segment(std::size_t n, const WindowOptions &opt) {
 std::size_t force_start(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
   const std::size_t n = e - b, seg = min_segment(n, opt);
   if (n < 4 * seg) return b;
-  const Hinge h = hinge_fit(s, s.F, b, e, seg, n / 2);
+  const Hinge h = hinge_fit(s.t, s.F, b, e, seg, n / 2);
   const double after = h.b + h.c;
   const bool accept =
       h.found && after < 0 && h.b > 0.5 * after && std::fabs(h.c) > opt.break_sigma * h.se_c;
@@ -166,7 +92,7 @@ std::size_t force_end(const Series &s, std::size_t b, std::size_t e, const Windo
                       double &sigma) {
   const std::size_t n = e - b, seg = min_segment(n, opt);
   if (n < 4 * seg) return e;
-  const Hinge h = hinge_fit(s, s.F, b, e, n / 2, n - seg + 1);
+  const Hinge h = hinge_fit(s.t, s.F, b, e, n / 2, n - seg + 1);
   sigma = std::fabs(h.c) / h.se_c;
   const bool accept = h.found && h.b < 0 &&
                       std::fabs(h.b + h.c) < opt.break_ratio * std::fabs(h.b) &&
@@ -188,7 +114,7 @@ std::size_t surface_end(const Series &s, std::size_t b, std::size_t e, double st
 std::size_t flow_end(const Series &s, std::size_t b, std::size_t e, const WindowOptions &opt) {
   const std::size_t n = e - b, seg = min_segment(n, opt);
   if (n < 4 * seg) return e;
-  const Hinge h = hinge_fit(s, s.grains, b, e, n / 2, n - seg + 1);
+  const Hinge h = hinge_fit(s.t, s.grains, b, e, n / 2, n - seg + 1);
   const bool accept = h.found && h.b > 0 && h.b + h.c < opt.break_ratio * h.b &&
                       std::fabs(h.c) > opt.break_sigma * h.se_c;
   return accept ? b + h.j : e;

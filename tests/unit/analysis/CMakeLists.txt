@@ -3,6 +3,7 @@ add_executable(csd_tests
   test_readers.cpp
   test_fit.cpp
   test_window.cpp
+  test_hinge.cpp
   test_csdfit.cpp
   test_stability.cpp
   test_table.cpp
