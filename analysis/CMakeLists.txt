@@ -41,7 +41,8 @@ add_library(csd STATIC
   src/report.cpp
   src/causes.cpp
   src/report_tables.cpp
-  src/collect.cpp)
+  src/collect.cpp
+  src/stability_study.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC silo_core GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen fmt::fmt)
@@ -58,6 +59,7 @@ add_executable(csd_cli
   cli/beverloo.cpp
   cli/convergence.cpp
   cli/stability.cpp
+  cli/stability_study.cpp
   cli/profile.cpp
   cli/exit.cpp
   cli/avalanches.cpp

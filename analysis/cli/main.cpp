@@ -14,6 +14,7 @@
 #include "run.h"
 #include "shapes.h"
 #include "stability.h"
+#include "stability_study.h"
 #include "table.h"
 
 #include "csd/errors.h"
@@ -59,6 +60,7 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_beverloo, csdcli::cmd_beverloo),
         add(app, csdcli::add_convergence, csdcli::cmd_convergence),
         add(app, csdcli::add_stability, csdcli::cmd_stability),
+        add(app, csdcli::add_stability_study, csdcli::cmd_stability_study),
         add(app, csdcli::add_profile, csdcli::cmd_profile),
         add(app, csdcli::add_exit, csdcli::cmd_exit),
         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),

@@ -34,10 +34,13 @@ LogFile read_log(const std::string &path) {
   std::string_view line;
   std::vector<double> nums;
   LogRun cur;
+  std::size_t resets = 0;
   enum { Idle, HeaderNext, Thermo, Timing } state = Idle;
   while (in.next(line)) {
+    if (starts_with(line, "reset_timestep")) ++resets;
     if (starts_with(line, "Per MPI rank memory allocation")) {
       cur = LogRun{};
+      cur.resets = resets;
       state = HeaderNext;
       continue;
     }

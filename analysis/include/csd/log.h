@@ -24,6 +24,9 @@ struct LogRun {
   long atoms = 0;
   std::vector<TimingRow> timing;
   std::size_t line = 0; // line of the thermo header
+  // reset_timestep commands echoed before the run: in.silo resets the step at the exit's
+  // opening, so the runs before it fill the silo and the runs after it discharge it
+  std::size_t resets = 0;
 };
 
 struct LogFile {

@@ -4,6 +4,7 @@ add_executable(csd_tests
   test_fit.cpp
   test_window.cpp
   test_hinge.cpp
+  test_stability_study.cpp
   test_csdfit.cpp
   test_stability.cpp
   test_table.cpp

@@ -1,0 +1,174 @@
+#include "csd/stability_study.h"
+
+#include "csd/avetime.h"
+#include "csd/errors.h"
+#include "csd/lines.h"
+#include "csd/log.h"
+#include "csd/replicas.h"
+#include "csd/run.h"
+
+#include "silo/contact.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+#include <sstream>
+
+namespace csd {
+
+namespace {
+
+// The value of `key=` on the first line starting with `prefix` (a trailing ';' dropped), or "".
+std::string field(const std::vector<std::string> &lines, const std::string &prefix,
+                  const std::string &key) {
+  for (const auto &l : lines) {
+    if (l.rfind(prefix, 0) != 0) continue;
+    std::istringstream in(l);
+    std::string tok;
+    while (in >> tok)
+      if (tok.rfind(key + "=", 0) == 0) {
+        std::string v = tok.substr(key.size() + 1);
+        if (!v.empty() && v.back() == ';') v.pop_back();
+        return v;
+      }
+    return "";
+  }
+  return "";
+}
+
+// The rows of a table kept every `every` rows from the first.
+Table thinned(const Table &t, std::size_t every) {
+  Table out;
+  out.columns = t.columns;
+  const std::size_t nc = t.columns.size();
+  for (std::size_t r = 0; r < t.rows(); r += every) {
+    out.values.insert(out.values.end(), t.values.begin() + std::ptrdiff_t(r * nc),
+                      t.values.begin() + std::ptrdiff_t((r + 1) * nc));
+    out.lines.push_back(t.lines[r]);
+  }
+  return out;
+}
+
+// A number as `csd run --json` writes it (shortest round trip), so that the table keeps it whole.
+std::string full(double v) {
+  return nlohmann::json(v).dump();
+}
+
+double number(const std::string &text, const std::string &path, const char *what) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception &) {
+  }
+  throw ParseError(path, 0,
+                   std::string("the ") + what + " in.silo reports is " + quote_text(text) +
+                       ", not a number; is this the log of an inputs/in.silo scene?");
+}
+
+// The study's output intervals (every k-th row of the series) and windows (0: automatic, else
+// the first that many time units).
+struct Spec {
+  std::size_t every;
+  double window;
+};
+constexpr Spec kSpecs[] = {{1, 0}, {2, 0}, {4, 0}, {10, 0}, {1, 30}};
+
+} // namespace
+
+SceneLog read_scene_log(const std::string &path) {
+  std::vector<std::string> lines;
+  {
+    LineReader in(path);
+    std::string_view l;
+    while (in.next(l))
+      if (l.rfind("SiloCSD: ", 0) == 0) lines.emplace_back(l);
+  }
+  SceneLog s;
+  s.kn = field(lines, "SiloCSD: kn=", "kn");
+  s.gamma_n = field(lines, "SiloCSD: kn=", "gamma_n");
+  s.dt = field(lines, "SiloCSD: t_contact=", "dt");
+  const std::string settled = "SiloCSD: settled at t = ";
+  std::string t_fill;
+  for (const auto &l : lines)
+    if (l.rfind(settled, 0) == 0) {
+      t_fill = l.substr(settled.size(), l.find(' ', settled.size()) - settled.size());
+      break;
+    }
+  number(s.kn, path, "kn");
+  number(s.gamma_n, path, "gamma_n");
+  number(s.dt, path, "time step dt");
+  s.t_fill = number(t_fill, path, "settling time");
+  for (const LogRun &r : read_log(path).runs)
+    (r.resets > 0 ? s.discharge_wall : s.fill_wall) += r.loop_seconds;
+  return s;
+}
+
+std::vector<std::string> stability_rows(const std::string &run_dir) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(run_dir).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path(); // "runs/kn2e5/"
+  const std::string name = dir.filename().string();
+  const std::string series_path = (dir / "scene.series.txt").string();
+  const SceneLog log = read_scene_log((dir / "scene.log").string());
+  const double dt = std::stod(log.dt);
+  silo::ContactInput ci; // the study's collision: two grains at normal speed 1
+  ci.model = silo::ContactModel::Hertz;
+  ci.kn = std::stod(log.kn);
+  ci.gamma_n = std::stod(log.gamma_n);
+  ci.v = 1;
+  const silo::ContactResult contact = silo::contact(ci);
+
+  const AveTimeFile file = read_avetime(series_path);
+  const Table table = merge_blocks(file);
+  const std::string title = file.blocks.empty() ? std::string() : file.blocks.front().title;
+  const RunMeta meta = meta_from_title(title, RunMeta{});
+  const Series whole = make_series(table, SeriesOptions{}, series_path);
+  // the series' last time: the run may have been stopped before the silo emptied (tstop)
+  const double t_end = whole.t.back();
+  const double tout = (whole.t.back() - whole.t.front()) / double(whole.t.size() - 1);
+
+  std::vector<std::string> rows;
+  for (const Spec &spec : kSpecs) {
+    const Series s = make_series(thinned(table, spec.every), SeriesOptions{}, series_path);
+    WindowOptions w;
+    if (spec.window > 0) {
+      w.tmin = 0;
+      w.tmax = spec.window;
+    }
+    const RunRow r = to_row(analyse_run(s, w, meta));
+    if (!r.has_force)
+      throw AnalysisError(series_path + ": the series has no obstacle load; the stability study "
+                                        "needs a scene with an obstacle.");
+    const RunCsd c = run_csd(r);
+    rows.push_back(fmt::format(
+        "{},{},{},{},{:.2f},{:.4f},{:g},{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.1f},{:.1f},"
+        "{},{:.0f},{:.0f}",
+        name, log.kn, log.gamma_n, log.dt, contact.contact_time / dt, contact.restitution,
+        tout * double(spec.every), spec.window > 0 ? fmt::format("{:g}", spec.window) : "auto",
+        full(r.Q), full(r.Q_err), full(r.Q_err_ols), full(r.dFdt), full(r.dFdt_err),
+        full(r.dFdt_err_ols), full(r.r_F), full(r.tmin), full(r.tmax),
+        -std::copysign(c.csd, r.dFdt), c.err, log.fill_wall, log.discharge_wall,
+        fmt::format("{:g}", t_end), log.t_fill / dt, t_end / dt));
+  }
+  return rows;
+}
+
+std::string stability_table(const std::vector<std::string> &run_dirs, std::ostream &log) {
+  namespace fs = std::filesystem;
+  std::string out = std::string(kStabilityHeader) + "\n";
+  for (const auto &d : run_dirs) {
+    if (!fs::exists(fs::path(d) / "scene.series.txt")) {
+      log << "csd: " << d << " has no series yet, left out\n";
+      continue;
+    }
+    for (const auto &row : stability_rows(d))
+      out += row + "\n";
+  }
+  return out;
+}
+
+} // namespace csd
