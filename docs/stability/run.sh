@@ -17,18 +17,14 @@ lmp=$build/lammps-plugin/lmp_silo
 csd=$build/analysis/csd
 mkdir -p "$runs"
 
-# 1. collision energy error
-{
-  echo "kn,steps_per_contact,ke_rel_error"
-  for kn in 2e5 2e8; do
-    for n in 5 10 15 20 30 50 100 200; do
-      ke=$("$lmp" -in "$here/in.collision" -var kn $kn -var n $n -log none -nocite |
-        awk '/^ *Step/ {f = 1; next} /^Loop/ {f = 0} f {v = $2} END {print v}')
-      # before the contact: 2 x (1/2) (pi/6) 0.5^2
-      awk -v kn=$kn -v n=$n -v ke="$ke" 'BEGIN {printf "%s,%d,%.3e\n", kn, n, ke / (3.14159265358979 / 24) - 1}'
-    done
+# 1. collision energy error (in.collision appends its row to collision.csv)
+rm -f "$here/collision.csv"
+for kn in 2e5 2e8; do
+  for n in 5 10 15 20 30 50 100 200; do
+    "$lmp" -in "$here/in.collision" -var kn $kn -var n $n -var csv "$here/collision.csv" \
+      -log none -screen none -nocite
   done
-} > "$here/collision.csv"
+done
 
 # 2. scenes
 scene() {    # name kn dt_frac
