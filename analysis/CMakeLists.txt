@@ -68,6 +68,7 @@ add_executable(csd_cli
   cli/report.cpp
   cli/report_avalanches.cpp
   cli/report_stability.cpp
+  cli/report_performance.cpp
   cli/causes.cpp
   cli/report_reproduction.cpp
   cli/collect.cpp)

@@ -23,6 +23,8 @@ struct Report {
 const std::map<std::string, Report> &report_builders() {
   static const std::map<std::string, Report> b = {
       {"avalanches", {avalanches_report, "avalanches/figs", true}},
+      // no figures: the directory holds the template only
+      {"performance", {performance_report, "performance", false}},
       {"reproduction", {reproduction_report, "reproduction/figs", true}},
       // its figures sit beside the study's results in docs/stability/
       {"stability", {stability_report, "stability", false}}};

@@ -6,7 +6,7 @@
 # A C B A C B; then scene C on 1 and 2 MPI ranks and two scenes as two partitions, a perf profile
 # of C for the plugin fixes' share, and callgrind instruction counts of A, C and B. Records the
 # load average (uptime) before and after. Writes docs/results/performance.json; then
-# docs/performance.md from it (tests/benchmarks/silo/report.py).
+# docs/performance.md from it (csd report performance).
 #   tests/benchmarks/silo/run.sh [BUILD_DIR]        env: STEPS (default 40000), REPS (2), CG_STEPS
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -110,5 +110,5 @@ echo "bench: uptime at the end: $(uptime)" >&2
   --instructions "$ir_plugin" "$ir_stock" "$ir_fixes" "$cg_steps" \
   --pair-instructions "$ir_pair_stock" "$ir_pair_2d" \
   --load "$load_start" "$load_end" "$(nproc)" --message "$msg8" "$msg4k"
-python3 "$here/report.py"
+"$build/analysis/csd" report performance --docs "$top/docs"
 echo "bench: logs and profiles in $work" >&2
