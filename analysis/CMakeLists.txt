@@ -27,6 +27,7 @@ add_library(csd STATIC
   src/series.cpp
   src/stream.cpp
   src/fit.cpp
+  src/hinge.cpp
   src/window.cpp
   src/run.cpp
   src/shapes.cpp
@@ -47,7 +48,8 @@ add_library(csd STATIC
   src/report.cpp
   src/causes.cpp
   src/report_tables.cpp
-  src/collect.cpp)
+  src/collect.cpp
+  src/stability_study.cpp)
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC silo_core GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen fmt::fmt)
@@ -64,6 +66,7 @@ add_executable(csd_cli
   cli/beverloo.cpp
   cli/convergence.cpp
   cli/stability.cpp
+  cli/stability_study.cpp
   cli/profile.cpp
   cli/exit.cpp
   cli/avalanches.cpp
@@ -72,6 +75,7 @@ add_executable(csd_cli
   cli/report.cpp
   cli/report_avalanches.cpp
   cli/report_stability.cpp
+  cli/report_performance.cpp
   cli/causes.cpp
   cli/report_reproduction.cpp
   cli/collect.cpp)
