@@ -8,6 +8,7 @@
 
 #include <fmt/ostream.h>
 
+#include <cmath>
 #include <iostream>
 
 namespace csdcli {
@@ -30,6 +31,9 @@ void print_run_text(std::ostream &os, const csd::RunRow &r, const csd::Units &u)
                "samples)\n",
                r.dFdt * u.force() / tt, r.dFdt_err * u.force() / tt, u.force_rate_unit(),
                r.dFdt_err_ols * u.force() / tt, r.r_F, r.tau_F);
+  if (std::isfinite(r.Q_drift))
+    fmt::print(os, "  Q drift    {:+.3f} +- {:.3f}  (the rate's change over the window, of Q)\n",
+               r.Q_drift, r.Q_drift_err);
   if (!r.diagnostic.empty()) fmt::print(os, "  note: {}\n", r.diagnostic);
   if (!r.reliable)
     fmt::print(os,

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <ostream>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -74,7 +76,7 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
     if (rs.size() < std::max<std::size_t>(min_runs, 2)) continue;
     ReplicaSet set;
     std::tie(set.shape, set.W, set.L) = key;
-    std::vector<double> q, qe, f, fe, c, ce;
+    std::vector<double> q, qe, f, fe, c, ce, drift;
     for (const RunRow *r : rs) {
       set.sources.push_back(r->source);
       q.push_back(r->Q);
@@ -84,6 +86,16 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
       const RunCsd rc = run_csd(*r, g);
       c.push_back(rc.csd);
       ce.push_back(rc.err);
+      drift.push_back(r->Q_drift);
+    }
+    if (std::all_of(drift.begin(), drift.end(), [](double d) { return std::isfinite(d); })) {
+      const double n = static_cast<double>(drift.size());
+      const double mean = std::accumulate(drift.begin(), drift.end(), 0.0) / n;
+      double ss = 0;
+      for (double d : drift)
+        ss += (d - mean) * (d - mean);
+      set.Q_drift = mean;
+      set.Q_drift_err = std::sqrt(ss / (n - 1) / n);
     }
     set.Q = spread(q, qe);
     set.dFdt = spread(f, fe);
@@ -112,33 +124,45 @@ PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets) {
   return p;
 }
 
+namespace {
+// A CSV cell: empty for an unknown (NaN) value.
+std::string cell(double v) {
+  return std::isfinite(v) ? fmt::format("{:.10g}", v) : "";
+}
+} // namespace
+
 /* ---------------------------------------------------------------------- */
 // One CSV row per replica set: C_SD, Q and dF/dt spreads.
 void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets) {
   os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
         "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
-        "dfdt_excess_sd\n";
+        "dfdt_excess_sd,q_drift,q_drift_err\n";
   for (const auto &s : sets)
     os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
                       "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                      "{:.10g}\n",
+                      "{:.10g},{},{}\n",
                       s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
                       s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.mean, s.Q.sd,
                       s.Q.err_median, s.Q.pull_sd, s.Q.excess_sd, s.dFdt.mean, s.dFdt.sd,
-                      s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd);
+                      s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd, cell(s.Q_drift),
+                      cell(s.Q_drift_err));
 }
 
 /* ---------------------------------------------------------------------- */
 // One Markdown row per replica set, then the pulls pooled over them.
 void write_replicas_markdown(std::ostream &os, const std::vector<ReplicaSet> &sets) {
   os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | spread beyond the "
-        "errors | Q pull sd | dF/dt pull sd |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "errors | Q pull sd | dF/dt pull sd | Q drift |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &s : sets)
     os << fmt::format("| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
-                      "{:.4f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} |\n",
+                      "{:.4f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} | {} |\n",
                       s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
                       s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.pull_sd,
-                      s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err);
+                      s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err,
+                      std::isfinite(s.Q_drift)
+                          ? fmt::format("{:+.2f} +- {:.2f}", s.Q_drift, s.Q_drift_err)
+                          : "-");
   const PooledPulls p = pooled_pulls(sets);
   os << fmt::format("\nPooled over the {} scenes ({} runs): pull sd {:.2f} +- {:.2f} for C_SD, "
                     "{:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the errors are "

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace csd {
 
@@ -85,6 +86,8 @@ RunRow to_row(const RunResult &r) {
     row.r_F = r.force.r;
     row.tau_F = r.force.tau_int;
   }
+  row.Q_drift = r.Q_drift;
+  row.Q_drift_err = r.Q_drift_err;
   row.reliable = r.flow.reliable && (!r.has_force || r.force.reliable);
   row.clogged = r.window.clogged;
   row.start_reason = r.window.start_reason;
@@ -92,6 +95,28 @@ RunRow to_row(const RunResult &r) {
   row.diagnostic = r.window.diagnostic;
   return row;
 }
+
+namespace {
+
+// The change of the outflow rate over [w.begin, w.end) relative to Q: a line through the rate of
+// each output interval (the count's increment over its time step, at its midpoint), its slope
+// times the span over Q, with fit_line's error for a correlated noise. The paper's regime has
+// a constant rate; at low obstacles the flow slows all through the discharge (bar10 at
+// W = 6 d, L = 7.9 d: -38 % on average), and the replicas' spread of Q follows.
+void rate_drift(const Series &s, const Window &w, RunResult &r) {
+  if (w.end < w.begin + 4 || !(r.flow.slope > 0)) return;
+  std::vector<double> tm, rate;
+  for (std::size_t i = w.begin; i + 1 < w.end; ++i) {
+    tm.push_back(0.5 * (s.t[i] + s.t[i + 1]));
+    rate.push_back((s.grains[i + 1] - s.grains[i]) / (s.t[i + 1] - s.t[i]));
+  }
+  const LineFit f = fit_line(tm, rate, 0, tm.size());
+  const double scale = (s.t[w.end - 1] - s.t[w.begin]) / r.flow.slope;
+  r.Q_drift = f.slope * scale;
+  r.Q_drift_err = f.slope_err * scale;
+}
+
+} // namespace
 
 RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
   RunResult r;
@@ -108,6 +133,7 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
                            "\"Large files\")";
   r.flow = fit_count(s.t, s.grains, w.begin, w.end);
   if (s.has_force) r.force = fit_line(s.t, s.F, w.begin, w.end);
+  rate_drift(s, w, r);
   // Values near the double range overflow in the sums: a clear error, never inf or NaN results.
   for (const LineFit *f : {&r.flow, &r.force})
     if (!std::isfinite(f->slope) || !std::isfinite(f->slope_err) || !std::isfinite(f->intercept))
@@ -120,7 +146,19 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
 
 RunResult analyse_run(const Series &s, const WindowOptions &wopt, const RunMeta &meta) {
   check_shape(meta.shape);
-  return analyse_span(s, find_window(s, wopt, meta.ngrains), meta);
+  RunResult r = analyse_span(s, find_window(s, wopt, meta.ngrains), meta);
+  if (std::fabs(r.Q_drift) > wopt.steady_drift &&
+      std::fabs(r.Q_drift) > wopt.break_sigma * r.Q_drift_err) {
+    auto pct = [](double x) { return std::to_string(static_cast<int>(std::lround(100 * x))); };
+    r.window.diagnostic += std::string(r.window.diagnostic.empty() ? "" : "; ") +
+                           "the outflow rate changes by " + pct(r.Q_drift) + " +- " +
+                           pct(r.Q_drift_err) +
+                           " % from the window's start to its end (more "
+                           "than the steady " +
+                           pct(wopt.steady_drift) +
+                           " %): the discharge is not steady, and Q is the window's mean rate";
+  }
+  return r;
 }
 
 } // namespace csd

@@ -98,8 +98,8 @@ std::string fmt(double v, int prec = 6) {
   return o.str();
 }
 
-// The columns of `csd run --csv`; ngrains last (added later), so that scripts reading the table
-// by column number keep working.
+// The columns of `csd run --csv`; ngrains, Q_drift and Q_drift_err last (added later), so that
+// scripts reading the table by column number keep working.
 const char *kRunColumns[] = {"source",     "shape",    "W",
                              "L",          "seed",     "tmin",
                              "tmax",       "n",        "mass_per_grain",
@@ -108,7 +108,8 @@ const char *kRunColumns[] = {"source",     "shape",    "W",
                              "dFdt",       "dFdt_err", "dFdt_err_ols",
                              "r_F",        "tau_F",    "has_force",
                              "reliable",   "clogged",  "start_reason",
-                             "end_reason", "ngrains"};
+                             "end_reason", "ngrains",  "Q_drift",
+                             "Q_drift_err"};
 
 // An integer field (seed, ngrains, n) of a run record, 0 when absent; a JSON number of any kind
 // is read as a double first, since converting one beyond the integer's range would be undefined.
@@ -150,6 +151,8 @@ RunRow row_from_json(const json &j, const std::string &path) {
       r.r_F = j.value("r_F", 0.0);
       r.tau_F = j.value("tau_F", 1.0);
     }
+    r.Q_drift = j.value("Q_drift", std::nan(""));
+    r.Q_drift_err = j.value("Q_drift_err", std::nan(""));
     r.reliable = j.value("reliable", true);
     r.clogged = j.value("clogged", false);
     r.start_reason = j.value("start_reason", std::string());
@@ -209,6 +212,10 @@ json run_json(const RunRow &r, const Units &u) {
     j["r_F"] = r.r_F;
     j["tau_F"] = r.tau_F;
   }
+  if (std::isfinite(r.Q_drift)) { // absent: unknown (a table written before it)
+    j["Q_drift"] = r.Q_drift;
+    j["Q_drift_err"] = r.Q_drift_err;
+  }
   j["reliable"] = r.reliable;
   j["clogged"] = r.clogged;
   j["start_reason"] = r.start_reason;
@@ -234,9 +241,9 @@ void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Uni
   for (const char *c : kRunColumns) {
     const std::string name = c;
     const bool unit = name != "source" && name != "shape" && name != "seed" && name != "ngrains" &&
-                      name != "n" && name.rfind("r_", 0) != 0 && name != "tau_F" &&
-                      name != "has_force" && name != "reliable" && name != "clogged" &&
-                      name.find("reason") == std::string::npos;
+                      name.rfind("Q_drift", 0) != 0 && name != "n" && name.rfind("r_", 0) != 0 &&
+                      name != "tau_F" && name != "has_force" && name != "reliable" &&
+                      name != "clogged" && name.find("reason") == std::string::npos;
     os << (first ? "" : ",") << name << (u.si && unit ? "_SI" : "");
     first = false;
   }

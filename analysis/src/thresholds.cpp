@@ -27,8 +27,10 @@ struct Known {
   const char *name;
   bool fraction;
 };
-constexpr Known kKnown[] = {
-    {"clog_time", false}, {"empty_frac", true}, {"min_window_grains", false}};
+constexpr Known kKnown[] = {{"clog_time", false},
+                            {"empty_frac", true},
+                            {"min_window_grains", false},
+                            {"steady_drift", true}};
 
 constexpr const char *kBegin =
     "# ---- thresholds: generated from inputs/thresholds.tsv (csd shapes --in-silo "
@@ -59,10 +61,14 @@ Thresholds parse_thresholds(std::istream &in, const std::string &source) {
                            std::to_string(kNColumns) + ".");
     const auto known = std::find_if(std::begin(kKnown), std::end(kKnown),
                                     [&](const Known &k) { return f[0] == k.name; });
-    if (known == std::end(kKnown))
+    if (known == std::end(kKnown)) {
+      std::string names;
+      for (const auto &k : kKnown)
+        names += std::string(names.empty() ? "" : ", ") + k.name;
       throw ParseError(source, no,
-                       "the threshold " + quote_text(f[0]) +
-                           " is not one csd knows (clog_time, empty_frac, min_window_grains).");
+                       "the threshold " + quote_text(f[0]) + " is not one csd knows (" + names +
+                           ").");
+    }
     if (!seen.insert(f[0]).second)
       throw ParseError(source, no, "the threshold " + f[0] + " is listed twice.");
     double x = 0;
@@ -78,8 +84,10 @@ Thresholds parse_thresholds(std::istream &in, const std::string &source) {
     } else if (f[0] == "empty_frac") {
       t.empty_frac = x;
       t.empty_frac_text = f[1];
-    } else {
+    } else if (f[0] == "min_window_grains") {
       t.min_window_grains = x;
+    } else {
+      t.steady_drift = x;
     }
   }
   for (const auto &k : kKnown)

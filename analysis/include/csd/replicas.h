@@ -15,6 +15,7 @@
 #include "csd/csdfit.h"
 #include "csd/run.h"
 
+#include <cmath>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -49,6 +50,10 @@ struct ReplicaSet {
   Spread Q;                         // grains per time unit
   Spread dFdt;                      // force per time unit (signed, as csd run gives it)
   Spread csd;                       // dimensionless
+  // mean Q_drift of the replicas and its error (their sd / sqrt(n)), dimensionless; NaN when a
+  // replica's is unknown (a table written before it). Far from 0, the discharge is not steady:
+  // Q then depends on where the window ends, and its pull sd on the windows' spread.
+  double Q_drift = std::nan(""), Q_drift_err = std::nan("");
 };
 
 // Groups the runs that enter a C_SD fit (a force, a known shape other than "none", and `sel`'s

@@ -7,6 +7,7 @@
 #include "csd/series.h"
 #include "csd/window.h"
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -38,6 +39,10 @@ struct RunResult {
   LineFit flow;                       // grains vs t: slope = Q in grains per time unit
   LineFit force; // F vs t: slope = dF/dt in force per time unit (n = 0 without a force column)
   bool has_force = true;
+  // relative change of the outflow rate from the window's start to its end (dimensionless,
+  // negative when the flow slows; 0 in a steady discharge) and its error; NaN for a window of
+  // fewer than 4 points
+  double Q_drift = std::nan(""), Q_drift_err = std::nan("");
   double Q() const { return flow.slope; }
   double Q_err() const { return flow.slope_err; }
   double Q_mass() const { return flow.slope * mass_per_grain; } // rho d^3 per time unit
@@ -55,6 +60,8 @@ struct RunRow {
   double Q = 0, Q_err = 0, Q_err_ols = 0, r_M = 0;          // grains per time unit
   double dFdt = 0, dFdt_err = 0, dFdt_err_ols = 0, r_F = 0; // force per time unit
   double tau_F = 1;                                         // samples
+  // RunResult::Q_drift (dimensionless); NaN (an empty cell) in tables written before it
+  double Q_drift = std::nan(""), Q_drift_err = std::nan("");
   bool has_force = true, reliable = true, clogged = false;
   std::string start_reason, end_reason;
   std::string diagnostic; // Window::diagnostic; not in the CSV table

@@ -14,6 +14,8 @@ struct Thresholds {
   double clog_time = 0;         // no outflow this long stops a run, sqrt(d/g)
   double empty_frac = 0;        // a stall with more of the grains left is a clog (fraction)
   double min_window_grains = 0; // the C_SD fit's fewest grains per window
+  double steady_drift = 0;      // the largest change of the outflow rate over a steady window
+                                // (fraction of Q)
   std::string clog_time_text, empty_frac_text; // the file's values, as written (for in.silo)
 };
 

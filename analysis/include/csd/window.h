@@ -32,6 +32,9 @@ struct WindowOptions {
   double clog_time = thresholds().clog_time;
   // a stall with more than this fraction of the grains left is a clog, else the silo ran empty
   double empty_frac = thresholds().empty_frac;
+  // an outflow rate changing by more than this fraction of Q over the window (and by
+  // break_sigma standard errors) is not steady: analyse_run says so in the diagnostic
+  double steady_drift = thresholds().steady_drift;
   double min_grains_per_bin = 25; // start-up detection: Poisson error per bin ~ 20 %
   double startup_sigma = 3;
   bool detect_break = true;

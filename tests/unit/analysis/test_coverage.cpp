@@ -26,8 +26,8 @@ constexpr double kTarget = 0.683; // P(|x| <= 1 sigma) for a Gaussian
 const double kTolerance = 3 * std::sqrt(kTarget * (1 - kTarget) / kSeries);
 
 struct Coverage {
-  int n = 0, Q = 0, dFdt = 0;
-  double tmin = 0, tmax = 0; // mean window, time units
+  int n = 0, Q = 0, dFdt = 0, drift = 0; // drift: Q_drift's error covers 0 (a steady flow)
+  double tmin = 0, tmax = 0;             // mean window, time units
   double q() const { return double(Q) / n; }
   double f() const { return double(dFdt) / n; }
 };
@@ -47,6 +47,7 @@ std::pair<Coverage, Coverage> measure(const csdtest::DischargeSpec &spec) {
       ++c->n;
       c->Q += std::fabs(r.Q() - spec.Q) <= r.Q_err();
       c->dFdt += std::fabs(r.force.slope - spec.dFdt) <= r.force.slope_err;
+      c->drift += std::fabs(r.Q_drift) <= r.Q_drift_err;
       c->tmin += r.window.tmin / kSeries;
       c->tmax += r.window.tmax / kSeries;
     }
@@ -103,6 +104,16 @@ TEST(Coverage, FlowRate) {
   report("Q, realistic noise", a, h);
   EXPECT_NEAR(a.q(), kTarget, kTolerance) << "automatic window: " << a.q();
   EXPECT_NEAR(h.q(), kTarget, kTolerance) << "hand window: " << h.q();
+}
+
+// Q_drift, the change of the outflow rate over the window, is 0 over the steady span of a
+// Poisson outflow at a constant rate; its error must cover 0 there (the automatic window may
+// start in the ramp, where the rate does change).
+TEST(Coverage, FlowDriftOfASteadyFlow) {
+  const auto &[a, h] = realistic();
+  const double c = double(h.drift) / h.n;
+  std::printf("[coverage] Q_drift, hand window: 0 covered in %d of %d\n", h.drift, h.n);
+  EXPECT_NEAR(c, kTarget, kTolerance) << "hand window: " << c;
 }
 
 // dF/dt with a short-correlated load noise: the automatic window and the slope error are right.

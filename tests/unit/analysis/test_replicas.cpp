@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 using csdtest::expect_error;
@@ -85,6 +86,15 @@ TEST(Replicas, RunCsdAndGrouping) {
   EXPECT_DOUBLE_EQ(sets[0].dFdt.mean, -2);
   EXPECT_DOUBLE_EQ(sets[0].csd.mean, (2 + 2.2 + 1.8) / 3 / q);
   EXPECT_EQ(csd::replica_sets(runs, 1.0, {}, 2).size(), 2u);
+  // Q_drift unknown in one replica: unknown for the set; known in all: their mean, sd/sqrt(n)
+  EXPECT_TRUE(std::isnan(sets[0].Q_drift));
+  runs[0].Q_drift = -0.1, runs[1].Q_drift = -0.2, runs[2].Q_drift = -0.3;
+  const auto drifting = csd::replica_sets(runs);
+  EXPECT_DOUBLE_EQ(drifting[0].Q_drift, -0.2);
+  EXPECT_DOUBLE_EQ(drifting[0].Q_drift_err, 0.1 / std::sqrt(3.0));
+  std::ostringstream md;
+  csd::write_replicas_markdown(md, drifting);
+  EXPECT_NE(md.str().find("| -0.20 +- 0.06 |"), std::string::npos) << md.str();
 }
 
 // Pooled pulls weight each set's pull_sd^2 by its runs: a set of 3 runs with pull_sd 1 (the

@@ -18,7 +18,8 @@ namespace {
 const std::string kHeader = "name\tvalue\tunit\tmeaning\n";
 const std::string kRows = "clog_time\t5\tsqrt(d/g)\tstall\n"
                           "empty_frac\t0.25\tof the grains\tclog or empty\n"
-                          "min_window_grains\t200\tgrains\tfit\n";
+                          "min_window_grains\t200\tgrains\tfit\n"
+                          "steady_drift\t0.1\tof the rate\tsteady\n";
 
 csd::Thresholds parse(const std::string &text) {
   std::istringstream in(text);
@@ -42,7 +43,9 @@ TEST(Thresholds, BuiltInTableIsTheSourceFileAndCsdsDefaults) {
   EXPECT_EQ(built.min_window_grains, file.min_window_grains);
   EXPECT_EQ(file.clog_time, 5);
   EXPECT_EQ(file.empty_frac, 0.25);
+  EXPECT_EQ(built.steady_drift, file.steady_drift);
   EXPECT_EQ(file.min_window_grains, 200);
+  EXPECT_EQ(file.steady_drift, 0.1);
   EXPECT_EQ(csd::WindowOptions{}.clog_time, file.clog_time);
   EXPECT_EQ(csd::WindowOptions{}.empty_frac, file.empty_frac);
   EXPECT_EQ(csd::FitSelection{}.min_window_grains, file.min_window_grains);
@@ -52,11 +55,13 @@ TEST(Thresholds, ParsesAFixtureInAnyOrder) {
   const auto t = parse("# comment\n" + kHeader +
                        "min_window_grains\t50\tgrains\tfit\n"
                        "empty_frac\t0.5\tof the grains\tx\n"
-                       "clog_time\t2.5\tsqrt(d/g)\tstall\n");
+                       "clog_time\t2.5\tsqrt(d/g)\tstall\n"
+                       "steady_drift\t0.2\tof the rate\tsteady\n");
   EXPECT_EQ(t.clog_time, 2.5);
   EXPECT_EQ(t.clog_time_text, "2.5");
   EXPECT_EQ(t.empty_frac, 0.5);
   EXPECT_EQ(t.min_window_grains, 50);
+  EXPECT_EQ(t.steady_drift, 0.2);
   EXPECT_EQ(t.source, "fixture.tsv");
 }
 
@@ -66,7 +71,7 @@ TEST(Thresholds, RefusesBadFiles) {
   expect_error<csd::ParseError>([] { parse(kHeader + "clog_time\t5\tsqrt(d/g)\n"); },
                                 {"3 tab-separated fields, not 4"});
   expect_error<csd::ParseError>([] { parse(kHeader + kRows + "tmax\t3000\tsqrt(d/g)\tx\n"); },
-                                {"'tmax'", "not one csd knows"});
+                                {"'tmax'", "not one csd knows", "steady_drift"});
   expect_error<csd::ParseError>([] { parse(kHeader + kRows + "clog_time\t6\tsqrt(d/g)\tx\n"); },
                                 {"clog_time is listed twice"});
   expect_error<csd::ParseError>([] { parse(kHeader + "clog_time\t5\tsqrt(d/g)\tstall\n"); },
