@@ -28,7 +28,7 @@ endif()
 # The scene and sweep-runner tests (python3 standard library; each prints what it checks).
 if(SILO_BUILD_PLUGIN)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
-  foreach(t test_shape_table test_scene_shapes test_scene_outputs test_scene_avalanches
+  foreach(t test_shape_table test_scene_shapes test_scene_sizes test_scene_outputs test_scene_avalanches
             test_sweep_resume test_sweep_partitions test_resume_ranks test_slurm)
     add_test(NAME inputs.${t} COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/inputs/tests/${t}.py)
     set_tests_properties(inputs.${t} PROPERTIES TIMEOUT 900
