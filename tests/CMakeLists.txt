@@ -29,7 +29,7 @@ endif()
 if(SILO_BUILD_PLUGIN)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   foreach(t test_shape_table test_scene_shapes test_scene_sizes test_scene_outputs test_scene_avalanches
-            test_sweep_resume test_sweep_partitions test_resume_ranks test_slurm)
+            test_sweep_resume test_sweep_partitions test_sweep_sizes test_resume_ranks test_slurm)
     add_test(NAME inputs.${t} COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/inputs/tests/${t}.py)
     set_tests_properties(inputs.${t} PROPERTIES TIMEOUT 900
       ENVIRONMENT "SILO_LMP=$<TARGET_FILE:lmp_silo>;SILO_CSD=$<TARGET_FILE:csd_cli>;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_plm_rsh_agent=/bin/false")
