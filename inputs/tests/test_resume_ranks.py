@@ -4,7 +4,8 @@ ranks loses nothing and counts what an uninterrupted run counts.
 
 One scene (bar8, W = 6, L = 3.2, 200 soft grains in a 20 d wide silo, discharge to t = 6). The chunk length
 (tchunk: where the restart files fall), the chunk to stop after, the ranks P of the first part
-and Q != P of the resumed part (1-4, at most the machine's cores) are drawn at random
+and Q != P of the resumed part (1-4, at most the machine's cores) and in.silo's balance (0 or 1:
+the columns re-cut at every restart) are drawn at random
 (SILO_TEST_SEED=N repeats a draw; the seed is printed). R1: in.silo on P ranks, uninterrupted.
 R2: the same on P ranks with tstop (it leaves after that chunk), then `mpirun -np Q lmp_silo -var resume scene.restart.STEP`.
 Checks: R2 stopped at the drawn step and resumed from it on Q ranks; its series up to the
@@ -76,12 +77,15 @@ def main():
     ranks = list(range(1, max(2, min(4, os.cpu_count() or 1)) + 1))
     p = rng.choice(ranks)
     q = rng.choice([n for n in ranks if n != p])
+    # in.silo's balance 1 re-cuts the columns at every restart (and after reading one): the
+    # counts must not notice, the forces only through the summation order
+    balance = rng.choice([0, 1])
     c = Checks("test_resume_ranks")
     root = workdir("silo-ranks-")
     c.cleanup.append(root)
     print(f"work directory {root}; LAMMPS {lmp}; SILO_TEST_SEED={seed}: tchunk {tchunk}, stop "
-          f"after chunk {stop} (t = {stop * tchunk:g}), {p} rank(s), resumed on {q}")
-    scene = SCENE + ["-var", "tchunk", f"{tchunk:g}"]
+          f"after chunk {stop} (t = {stop * tchunk:g}), {p} rank(s), resumed on {q}, balance {balance}")
+    scene = SCENE + ["-var", "tchunk", f"{tchunk:g}", "-var", "balance", str(balance)]
     d1, d2 = os.path.join(root, "R1"), os.path.join(root, "R2")
     os.makedirs(d1)
     os.makedirs(d2)

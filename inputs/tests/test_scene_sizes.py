@@ -12,7 +12,8 @@
 3. A small polydisperse run (dispersity 0.2, 300 grains): the moving grains' diameters lie in
    [0.9, 1.1] with mean 1 and the standard deviation of a uniform distribution, 0.2/sqrt(12),
    within 4 standard errors; the frozen grains are 1 d.
-Runtime: about 3 min on one core.
+4. balance 1 on one rank: a run stopped at t = 2 and resumed keeps its count of grains out.
+Runtime: about 4 min on one core.
 """
 
 import math
@@ -158,6 +159,26 @@ def poly_run(c, exe, root):
             f"{4 * se_sd:.4f}")
 
 
+def balance_resume(c, exe, root):
+    """balance 1 (the cuts moved between runs) on one rank: a run stopped at t = 2 and resumed
+    keeps fix outflow's count (a balance before fix outflow is re-issued would drop it)."""
+    d = os.path.join(root, "balance")
+    os.makedirs(d)
+    base = ["-var", "ngrains", "200", "-var", "hpour", "12", "-var", "balance", "1"]
+    r = lmp(exe, d, *base, "-var", "tmax", "4", "-var", "tstop", "2")
+    prog = open(os.path.join(d, "scene.progress.txt")).read().split()
+    step, counted = prog[0], prog[2]
+    r = lmp(exe, d, "-var", "resume", f"scene.restart.{step}", "-var", "balance", "1")
+    log = open(os.path.join(d, "scene.log"), errors="replace").read()
+    said = field(log, r"^SiloCSD: resumed at step \d+ \(segment 1\), (\d+) grains counted")
+    c.check(r.returncode == 0 and said == counted and int(counted) > 0,
+            f"balance 1: resumed with the {said} grains counted so far (progress: {counted})")
+    done = dict(l.split(None, 1) for l in open(os.path.join(d, "scene.done")) if " " in l)
+    c.check(int(done["counted"]) + int(done["remaining"]) == 200,
+            f"balance 1: counted {done['counted'].strip()} + remaining "
+            f"{done['remaining'].strip()} == 200 grains")
+
+
 def main():
     exe = find_lmp()
     c = Checks("test_scene_sizes")
@@ -167,6 +188,7 @@ def main():
     setups(c, exe, root)
     half_run(c, exe, root)
     poly_run(c, exe, root)
+    balance_resume(c, exe, root)
     c.done()
 
 
