@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 namespace csdcli {
@@ -68,6 +69,13 @@ csd::RunMeta scene_of(const InputOptions &a, const std::string &file, const std:
   return m;
 }
 
+// The grain mass and the mass column of a scene with other grains (csd::grains_from_title); the
+// options given on the command line win.
+void grains_of(const InputOptions &a, const std::string &title, csd::SeriesOptions &so) {
+  csd::grains_from_title(title, so, !a.series.mass.empty(),
+                         a.mass_per_grain_opt && a.mass_per_grain_opt->count() > 0);
+}
+
 } // namespace
 
 Loaded load(const InputOptions &a, const std::string &file) {
@@ -82,13 +90,20 @@ Loaded load(const InputOptions &a, const std::string &file) {
   Loaded l;
   l.table = read_table(a, file, title);
   l.meta = scene_of(a, file, title);
+  grains_of(a, title, so);
   l.series = csd::make_series(l.table, so, file);
   return l;
 }
 
 Loaded load_series(const InputOptions &a, const std::string &file) {
   if (a.dump) return load(a, file);
-  auto st = csd::read_series(file, a.series, a.row, {}, progress_for(file, a.quiet));
+  // the title is the file's first line (fix ave/time's title1): it decides how M(t) is read
+  std::string first;
+  std::ifstream in(file);
+  std::getline(in, first);
+  csd::SeriesOptions so = a.series;
+  grains_of(a, first, so);
+  auto st = csd::read_series(file, so, a.row, {}, progress_for(file, a.quiet));
   Loaded l;
   l.meta = scene_of(a, file, st.title);
   l.series = std::move(st.series);

@@ -117,10 +117,12 @@ void add_input_options(CLI::App *app, InputOptions &a) {
                   "load = sign x force column: 0 = automatic (load positive on average), 1, -1")
       ->capture_default_str()
       ->check(CLI::IsMember({-1, 0, 1}));
-  app->add_option("--mass-per-grain", a.series.mass_per_grain,
-                  "grain mass in rho d^3 (pi/6 for d = rho = 1)")
-      ->capture_default_str()
-      ->check(kPositive);
+  a.mass_per_grain_opt =
+      app->add_option("--mass-per-grain", a.series.mass_per_grain,
+                      "grain mass in rho d^3 (pi/6 for d = rho = 1; default: the series' "
+                      "title's grain_mass)")
+          ->capture_default_str()
+          ->check(kPositive);
   app->add_option("--dt", a.series.dt,
                   "time per step, when time comes from TimeStep (dump: from its "
                   "timestep when it has no ITEM: TIME)")

@@ -74,6 +74,7 @@ struct InputOptions {
   // the scene as given; each one left out comes from the series' title (in.silo writes it)
   csd::RunMeta meta;
   CLI::Option *shape_opt = nullptr, *W_opt = nullptr, *L_opt = nullptr, *seed_opt = nullptr;
+  CLI::Option *mass_per_grain_opt = nullptr; // given: the title's grain_mass is not used
   bool quiet = false;
 };
 void add_input_options(CLI::App *app, InputOptions &a);

@@ -61,6 +61,31 @@ RunMeta meta_from_title(const std::string &title, RunMeta m) {
   return m;
 }
 
+void grains_from_title(const std::string &title, SeriesOptions &opt, bool mass_given,
+                       bool per_grain_given) {
+  const auto at = title.find("SiloCSD scene");
+  if (at == std::string::npos) return;
+  std::istringstream in(title.substr(at));
+  std::string tok;
+  while (in >> tok) {
+    const auto eq = tok.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = tok.substr(0, eq), value = tok.substr(eq + 1);
+    if (key != "grain_mass" && key != "dispersity") continue;
+    double x = 0;
+    const auto end = value.data() + value.size();
+    if (value.empty() || std::from_chars(value.data(), end, x).ptr != end || !std::isfinite(x) ||
+        x < 0 || (key == "grain_mass" && x == 0))
+      throw InputError("The scene field " + quote_text(tok) + " in the title " +
+                       quote_text(title, 200) + " is not " +
+                       (key == "grain_mass" ? "a positive mass" : "a number >= 0") +
+                       (key == "grain_mass" ? "; give --mass-per-grain instead." : "."));
+    if (key == "grain_mass" && !per_grain_given && std::fabs(x / kGrainMass - 1) > 1e-12)
+      opt.mass_per_grain = x;
+    if (key == "dispersity" && x > 0 && !mass_given) opt.mass = kMassColumn;
+  }
+}
+
 RunRow to_row(const RunResult &r) {
   RunRow row;
   row.source = r.source;

@@ -171,6 +171,53 @@ TEST(Cli, SceneComesFromTheSeriesTitle) {
   EXPECT_NE(n.out.find("\"shape\": \"bar8\""), std::string::npos) << n.out;
 }
 
+// Grains of other sizes: the title's grain_mass is the mass per grain, and with dispersity > 0
+// M(t) is the mass column (the count times the mean mass is not the mass that left).
+TEST(Cli, GrainMassComesFromTheSeriesTitle) {
+  const auto series = [](const std::string &grains) {
+    std::string s = "# Time-averaged data for fix series; SiloCSD scene shape=circle W=6 L=6.3 "
+                    "seed=7 ngrains=1900 box_w=34 " +
+                    grains +
+                    " kn=2e5 t0=0\n"
+                    "# TimeStep v_time f_out[1] f_out[2] f_obs[1] f_obs[2] f_obs[3] f_obs[4]\n";
+    for (int i = 0; i <= 400; ++i) {
+      char line[200];
+      // the mass column: 0.6 per grain counted, not the title's mean grain mass
+      std::snprintf(line, sizeof(line), "%d %g %d %.12g 0 %g 0 3\n", 500 * i, 0.1 * i, 2 * i / 3,
+                    0.6 * (2 * i / 3), -100.0 + 0.05 * i + ((i * 7919) % 13 - 6) * 0.3);
+      s += line;
+    }
+    return s;
+  };
+  const auto run = [](const std::string &text, const std::string &opts) {
+    TempFile tf(text, ".txt");
+    const auto r = run_csd("run " + tf.path() + " --json" + opts);
+    EXPECT_EQ(r.status, 0) << r.out;
+    return json::parse(r.out);
+  };
+  const double m = 0.0654498469497873; // pi/48: grain_d 0.5
+  const auto mono = run(series("grain_d=0.5 dispersity=0 grain_mass=0.0654498469497873"), "");
+  EXPECT_EQ(mono["mass_per_grain"].get<double>(), m);
+  EXPECT_NEAR(mono["Q_mass"].get<double>(), mono["Q"].get<double>() * m, 1e-12);
+  const double q = mono["Q"].get<double>(); // grains per time unit, from the count
+  const auto poly = run(series("grain_d=1 dispersity=0.2 grain_mass=0.5"), "");
+  EXPECT_EQ(poly["mass_per_grain"].get<double>(), 0.5);
+  EXPECT_NEAR(poly["Q_mass"].get<double>(), 0.6 * q, 1e-9 * q); // the mass column's slope
+  EXPECT_NEAR(poly["Q"].get<double>(), 1.2 * q, 1e-9 * q);      // over the mean mass
+  // the options win: the count times --mass-per-grain
+  const auto given = run(series("grain_d=1 dispersity=0.2 grain_mass=0.5"),
+                         " --count f_out[1] --mass-per-grain 0.7 --mass f_out[2]");
+  EXPECT_NEAR(given["Q_mass"].get<double>(), 0.6 * q, 1e-9 * q);
+  EXPECT_EQ(given["mass_per_grain"].get<double>(), 0.7);
+  // the paper's grains keep pi/6 exactly, whatever digits the title gives
+  const auto paper = run(series("grain_d=1 dispersity=0 grain_mass=0.52359877559829882"), "");
+  EXPECT_EQ(paper["mass_per_grain"].get<double>(), 0.5235987755982988);
+  TempFile bad(series("grain_d=1 dispersity=x grain_mass=0.5"), ".txt");
+  const auto b = run_csd("run " + bad.path() + " --json", true);
+  EXPECT_NE(b.status, 0);
+  EXPECT_NE(b.out.find("dispersity=x"), std::string::npos) << b.out;
+}
+
 TEST(Cli, StabilityJson) {
   const auto r = run_csd("stability --model hooke --kn 2e5 --gamma-n 50 --json --dt 5e-5");
   ASSERT_EQ(r.status, 0) << r.out;
