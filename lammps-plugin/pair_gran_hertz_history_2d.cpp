@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 
@@ -94,23 +95,20 @@ void PairGranHertzHistory2d::compute(int eflag, int vflag) {
     return;
   }
   ev_init(eflag, vflag);
-  if (evflag) {
-    if (force->newton_pair)
-      eval<1, 1>();
-    else
-      eval<1, 0>();
-  } else {
-    if (force->newton_pair)
-      eval<0, 1>();
-    else
-      eval<0, 0>();
-  }
+  // [evflag][newton_pair][shear update: not in the setup's force computation]
+  using Kernel = void (PairGranHertzHistory2d::*)();
+  static constexpr Kernel kernels[2][2][2] = {
+      {{&PairGranHertzHistory2d::eval<0, 0, 0>, &PairGranHertzHistory2d::eval<0, 0, 1>},
+       {&PairGranHertzHistory2d::eval<0, 1, 0>, &PairGranHertzHistory2d::eval<0, 1, 1>}},
+      {{&PairGranHertzHistory2d::eval<1, 0, 0>, &PairGranHertzHistory2d::eval<1, 0, 1>},
+       {&PairGranHertzHistory2d::eval<1, 1, 0>, &PairGranHertzHistory2d::eval<1, 1, 1>}}};
+  (this->*kernels[evflag ? 1 : 0][force->newton_pair ? 1 : 0][update->setupflag ? 0 : 1])();
 }
 
 /* ---------------------------------------------------------------------- */
 // The contact loop: the stock Hertz law with the z components left out.
 
-template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
+template <int EVFLAG, int NEWTON_PAIR, int SHEARUPDATE> void PairGranHertzHistory2d::eval() {
   const int inum = list->inum;
   if (inum == 0) return; // no atoms here: the per-atom arrays may be unallocated
 
@@ -125,12 +123,12 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int frozenbit = freeze_group_bit;
-  const bool shearupdate = !update->setupflag;
   // the settings as locals: the stores into f, torque and the history could alias members, which
   // would otherwise be reloaded for every contact
   const double kn = this->kn, kt = this->kt, gamman = this->gamman, gammat = this->gammat;
   const double xmu = this->xmu, dt = this->dt;
-  const bool limit_damping = this->limit_damping;
+  // limit_damping as a lower bound of the normal force: none, or 0 (a maximum, not two branches)
+  const double ccel_min = limit_damping ? 0.0 : -std::numeric_limits<double>::infinity();
 
   const int *const ilist = list->ilist;
   const int *const numneigh = list->numneigh;
@@ -199,15 +197,15 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
       double ccel = kn * overlap * rinv - damp;
       const double polyhertz = sqrt(overlap * radi * radj / radsum);
       ccel *= polyhertz;
-      if (limit_damping && (ccel < 0.0)) ccel = 0.0;
+      if (ccel < ccel_min) ccel = ccel_min;
 
       // tangential displacement: accumulate, then rotate into the tangent plane
       touch[jj] = 1;
       vec2 s = load2(shear);
-      if (shearupdate) s += vtr * dt;
+      if (SHEARUPDATE) s += vtr * dt;
       const vec2 s_unrotated = s; // for the stock |shear| != 0 test
       const double rsht = dot(s, del) * rsqinv;
-      if (shearupdate) s -= del * rsht;
+      if (SHEARUPDATE) s -= del * rsht;
 
       // tangential force = shear + tangential velocity damping, at most mu times the normal one
       const double mgt = meff * gammat;
