@@ -51,7 +51,8 @@ CLI::App *add_convergence(CLI::App &app, ConvergenceOptions &opt) {
   add_input_options(c, opt.input);
   c->add_option("--log", opt.logs, "log.lammps of the run (one, or one per file)");
   c->add_option("--log-run", opt.log_run,
-                "0-based index of the log's run that is the discharge (default: the last)");
+                "0-based index of the log's run that is the discharge (default: the last "
+                "with steps)");
   c->add_option("--steps", opt.steps, "number of spans")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t{1}, csd::kMaxSpans));

@@ -35,12 +35,18 @@ std::vector<SpanPoint> convergence(const Series &s, const Window &full, const Ru
 
 double wall_per_time(const LogFile &log, double dt, std::optional<std::size_t> run) {
   if (!(dt > 0)) throw InputError("The time step for the wall-time rate must be positive.");
-  const std::size_t i = run ? *run : log.runs.size() - 1;
+  // by default the last run that took steps: in.silo ends with a `run 0` after its last chunk
+  std::size_t i = run ? *run : log.runs.size() - 1;
+  if (!run)
+    while (i > 0 && log.runs[i].steps <= 0)
+      --i;
   if (i >= log.runs.size())
     throw InputError(log.path + " has " + std::to_string(log.runs.size()) +
                      " finished runs; --log-run must be below that.");
   const LogRun &r = log.runs[i];
-  if (r.steps <= 0) throw InputError(log.path + ": the chosen run has no steps.");
+  if (r.steps <= 0)
+    throw InputError(log.path + ": run " + std::to_string(i) +
+                     " of the log has no steps; give --log-run the discharge's run.");
   const double rate = r.loop_seconds / (static_cast<double>(r.steps) * dt);
   if (!std::isfinite(rate))
     throw InputError(log.path + ": the loop time over steps times dt overflows; check --dt.");

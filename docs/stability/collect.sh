@@ -13,5 +13,5 @@ mkdir -p "$here/convergence"
 for d in "$runs"/*/; do
   [[ -f $d/scene.series.txt ]] || continue
   "$csd" convergence -q "$d/scene.series.txt" --log "$d/scene.log" --csv \
-    > "$here/convergence/$(basename "$d").csv" || true
+    > "$here/convergence/$(basename "$d").csv"
 done

@@ -330,3 +330,15 @@ TEST(Log, WallPerTimeOverflow) {
   EXPECT_DOUBLE_EQ(csd::wall_per_time(log, 1.0), 1e300);
   expect_error<csd::InputError>([&] { csd::wall_per_time(log, 1e-10); }, {"overflows"});
 }
+
+// in.silo's log ends with a `run 0`: the default run is the last one that took steps.
+TEST(Log, WallPerTimeSkipsATrailingRunOfNoSteps) {
+  const std::string head = "Per MPI rank memory allocation (min/avg/max) = 1 | 1 | 1 Mbytes\n";
+  TempFile tf(head + "Step Temp\n0 1.0\nLoop time of 8 on 1 procs for 4 steps with 5 atoms\n" +
+              head + "Step Temp\n4 1.0\nLoop time of 0 on 1 procs for 0 steps with 5 atoms\n");
+  const csd::LogFile log = csd::read_log(tf.path());
+  ASSERT_EQ(log.runs.size(), 2u);
+  EXPECT_DOUBLE_EQ(csd::wall_per_time(log, 0.5), 4.0); // 8 s / (4 steps x 0.5)
+  expect_error<csd::InputError>([&] { csd::wall_per_time(log, 0.5, 1); },
+                                {"run 1", "no steps", "--log-run"});
+}
