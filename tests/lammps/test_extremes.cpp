@@ -76,7 +76,8 @@ TEST(Extremes, ObstacleInTheExitPlaneIsRefusedWithTheReason) {
   // the lid that closes the exit while the silo fills lies in the exit plane
   const Scene s = silo("-var shape circle -var W 6 -var L 0");
   EXPECT_NE(s.result.status, 0);
-  EXPECT_NE(s.result.output.find("ERROR: L = 0 is below 0.5 d: the obstacle would overlap the lid"),
+  EXPECT_NE(s.result.output.find("ERROR: L = 0 is below half a grain (grain_d 1): the obstacle "
+                                 "would overlap the lid"),
             std::string::npos)
       << s.result.output.substr(s.result.output.size() > 800 ? s.result.output.size() - 800 : 0);
 }
