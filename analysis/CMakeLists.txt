@@ -17,6 +17,15 @@ set(SILO_THRESHOLDS_FILE ${PROJECT_SOURCE_DIR}/inputs/thresholds.tsv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_THRESHOLDS_FILE})
 file(READ ${SILO_THRESHOLDS_FILE} SILO_THRESHOLDS_TSV)
 configure_file(src/thresholds_data.cpp.in thresholds_data.cpp @ONLY)
+# The silo's width: in.silo's default box_w (the paper's scenes), read from the input itself.
+set(SILO_IN_SILO ${PROJECT_SOURCE_DIR}/inputs/in.silo)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_IN_SILO})
+file(STRINGS ${SILO_IN_SILO} SILO_BOX_W_LINE REGEX "^variable +box_w +index +[0-9.]+")
+string(REGEX REPLACE "^variable +box_w +index +([0-9.]+).*" "\\1" SILO_BOX_W "${SILO_BOX_W_LINE}")
+if(NOT SILO_BOX_W MATCHES "^[0-9]+([.][0-9]+)?$")
+  message(FATAL_ERROR "inputs/in.silo has no line 'variable box_w index <width>' (found: "
+                      "'${SILO_BOX_W_LINE}'); csd takes the silo's width from it.")
+endif()
 
 add_library(csd STATIC
   src/errors.cpp
@@ -50,6 +59,7 @@ add_library(csd STATIC
   src/report_tables.cpp
   src/collect.cpp
   src/stability_study.cpp)
+target_compile_definitions(csd PUBLIC SILO_BOX_W=${SILO_BOX_W})
 target_include_directories(csd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(csd PUBLIC silo_core GSL::gsl ZLIB::ZLIB nlohmann_json::nlohmann_json
                           PRIVATE Eigen3::Eigen fmt::fmt)

@@ -1,6 +1,7 @@
 // The thresholds file (inputs/thresholds.tsv): its parser, the defaults csd takes from it and
 // in.silo's generated blocks.
 #include "csd/csdfit.h"
+#include "csd/run.h"
 #include "csd/shapes.h"
 #include "csd/thresholds.h"
 #include "csd/window.h"
@@ -107,4 +108,18 @@ TEST(Thresholds, InSilosGeneratedBlocksAreCurrent) {
   EXPECT_EQ(csd::splice_lammps(in, csd::shapes(), path), in) << "stale shape table";
   EXPECT_EQ(csd::splice_thresholds_lammps(in, csd::thresholds(), path), in)
       << "stale thresholds: rerun csd shapes --in-silo inputs/in.silo -o inputs/in.silo";
+}
+
+// csd's silo width is in.silo's default box_w (CMake reads it from the input).
+TEST(Thresholds, SiloWidthIsInSilosDefaultBoxW) {
+  std::istringstream in(slurp(std::string(CSD_SOURCE_DIR) + "/inputs/in.silo"));
+  std::string line, var, name, style;
+  double width = 0;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    if (l >> var >> name >> style >> width && var == "variable" && name == "box_w") break;
+    width = 0;
+  }
+  EXPECT_EQ(width, 34) << "the paper's silo";
+  EXPECT_EQ(csd::kSiloWidth, width);
 }
