@@ -40,6 +40,7 @@ Spread spread(const std::vector<double> &values, const std::vector<double> &erro
     const double var = errors[i] * errors[i] * (1 - 2 / dn) + sum_var / (dn * dn);
     ss += r * r;
     pp += r * r / var;
+    s.pulls.push_back(r / std::sqrt(var));
   }
   s.sd = std::sqrt(ss / (dn - 1));
   s.excess_sd = std::sqrt(std::max(ss / (dn - 1) - sum_var / dn, 0.0));
@@ -79,6 +80,7 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
     std::vector<double> q, qe, f, fe, c, ce, drift;
     for (const RunRow *r : rs) {
       set.sources.push_back(r->source);
+      set.reliable.push_back(r->reliable);
       q.push_back(r->Q);
       qe.push_back(r->Q_err);
       f.push_back(r->dFdt);
@@ -131,6 +133,30 @@ std::string cell(double v) {
 }
 } // namespace
 
+ReliabilityPulls pulls_by_reliability(const std::vector<ReplicaSet> &sets) {
+  ReliabilityPulls p;
+  double pp_rel = 0, pp_unrel = 0;
+  for (const auto &s : sets)
+    for (std::size_t i = 0; i < s.csd.pulls.size(); ++i) {
+      const double p2 = s.csd.pulls[i] * s.csd.pulls[i];
+      if (s.reliable.at(i)) {
+        pp_rel += p2;
+        ++p.reliable_runs;
+      } else {
+        pp_unrel += p2;
+        ++p.unreliable_runs;
+      }
+    }
+  auto pooled = [](double pp, std::size_t n, double &sd, double &err) {
+    if (n == 0) return;
+    sd = std::sqrt(pp / static_cast<double>(n));
+    err = sd / std::sqrt(2.0 * static_cast<double>(n));
+  };
+  pooled(pp_rel, p.reliable_runs, p.reliable, p.reliable_err);
+  pooled(pp_unrel, p.unreliable_runs, p.unreliable, p.unreliable_err);
+  return p;
+}
+
 /* ---------------------------------------------------------------------- */
 // One CSV row per replica set: C_SD, Q and dF/dt spreads.
 void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets) {
@@ -168,6 +194,11 @@ void write_replicas_markdown(std::ostream &os, const std::vector<ReplicaSet> &se
                     "{:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the errors are "
                     "right).\n",
                     p.sets, p.runs, p.csd, p.csd_err, p.Q, p.Q_err, p.dFdt, p.dFdt_err);
+  const ReliabilityPulls r = pulls_by_reliability(sets);
+  os << fmt::format("C_SD pull sd {:.2f} +- {:.2f} over the {} runs marked reliable = 0 (a window "
+                    "of fewer than {:g} correlation times), {:.2f} +- {:.2f} over the other {}.\n",
+                    r.unreliable, r.unreliable_err, r.unreliable_runs, kMinCorrelationTimes,
+                    r.reliable, r.reliable_err, r.reliable_runs);
 }
 
 } // namespace csd

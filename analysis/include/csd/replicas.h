@@ -24,12 +24,13 @@ namespace csd {
 
 struct Spread {
   std::size_t n = 0;
-  double mean = 0;        // plain mean of the values (unit of the quantity)
-  double sd = 0;          // their sample standard deviation (n - 1)
-  double err_median = 0;  // median of the quoted errors
-  double pull_sd = 0;     // sqrt(mean of pull_i^2), pulls as above: 1 when the errors are right
-  double pull_sd_err = 0; // its statistical error for Gaussian pulls, pull_sd / sqrt(2 n)
-  double excess_sd = 0;   // tau above: the replicas' spread beyond their errors (unit of x)
+  double mean = 0;           // plain mean of the values (unit of the quantity)
+  double sd = 0;             // their sample standard deviation (n - 1)
+  double err_median = 0;     // median of the quoted errors
+  double pull_sd = 0;        // sqrt(mean of pull_i^2), pulls as above: 1 when the errors are right
+  double pull_sd_err = 0;    // its statistical error for Gaussian pulls, pull_sd / sqrt(2 n)
+  double excess_sd = 0;      // tau above: the replicas' spread beyond their errors (unit of x)
+  std::vector<double> pulls; // each replica's pull, in the order of the values
 };
 
 // Throws std::invalid_argument for fewer than 2 values, sizes that differ, or an error that is
@@ -47,6 +48,7 @@ struct ReplicaSet {
   std::string shape;
   double W = 0, L = 0;              // d
   std::vector<std::string> sources; // the replicas' runs
+  std::vector<bool> reliable;       // each run's RunRow::reliable
   Spread Q;                         // grains per time unit
   Spread dFdt;                      // force per time unit (signed, as csd run gives it)
   Spread csd;                       // dimensionless
@@ -71,6 +73,16 @@ struct PooledPulls {
 };
 // Throws std::invalid_argument for no sets.
 PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets);
+
+// The C_SD pulls pooled separately over the replicas whose run is reliable and over those that
+// are not (a window of fewer than kMinCorrelationTimes correlation times, whose errors are
+// themselves uncertain): whether the latter's errors are as right, the reason to keep them in
+// the fits. A group without runs has pull_sd 0.
+struct ReliabilityPulls {
+  std::size_t reliable_runs = 0, unreliable_runs = 0;
+  double reliable = 0, reliable_err = 0, unreliable = 0, unreliable_err = 0; // dimensionless
+};
+ReliabilityPulls pulls_by_reliability(const std::vector<ReplicaSet> &sets);
 
 // The sets as a CSV table, one row per scene (docs/results/replicas.csv).
 void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets);

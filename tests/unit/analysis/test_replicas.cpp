@@ -115,3 +115,21 @@ TEST(Replicas, PooledPulls) {
   EXPECT_GT(pb, 1.5); // errors too small: the pooled pull is above 1
   expect_error<std::invalid_argument>([] { csd::pooled_pulls({}); }, {"at least one"});
 }
+
+// The C_SD pulls pooled by the runs' reliable flag: values 1, 2, 3 with errors 1 (mean 2) have
+// the residuals -1, 0, 1 and each the variance 1 (1 - 2/3) + 3/9 = 2/3, so the pulls are
+// -sqrt(3/2), 0, sqrt(3/2); the unreliable runs (1st and 3rd) pool to sqrt(3/2), the reliable
+// one to 0.
+TEST(Replicas, PullsByReliability) {
+  csd::ReplicaSet a;
+  a.csd = csd::spread({1, 2, 3}, {1, 1, 1});
+  ASSERT_EQ(a.csd.pulls.size(), 3u);
+  EXPECT_DOUBLE_EQ(a.csd.pulls[0], -std::sqrt(1.5));
+  a.reliable = {false, true, false};
+  const auto p = csd::pulls_by_reliability({a});
+  EXPECT_EQ(p.unreliable_runs, 2u);
+  EXPECT_EQ(p.reliable_runs, 1u);
+  EXPECT_DOUBLE_EQ(p.unreliable, std::sqrt(1.5));
+  EXPECT_DOUBLE_EQ(p.unreliable_err, std::sqrt(1.5) / 2);
+  EXPECT_DOUBLE_EQ(p.reliable, 0);
+}
