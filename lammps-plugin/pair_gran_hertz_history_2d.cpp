@@ -12,6 +12,9 @@
    at the Coulomb limit to within rounding (the limit is tested on squared
    forces, with no square root unless the contact slides). Frozen-frozen
    pairs (both in the group of the first freeze-style fix) are skipped.
+   The x and y components are computed together, as one 2-lane vector
+   (GCC/Clang vector extension; SSE2 on x86-64), lane by lane the same
+   operations in the same order as the scalar ones.
 ------------------------------------------------------------------------- */
 
 #include "pair_gran_hertz_history_2d.h"
@@ -25,8 +28,35 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
+
+namespace {
+// An in-plane vector (x, y) in one register: the N x 3 arrays hold x and y side by side, so one
+// load, one operation or one store does both components (SSE2 on any x86-64), each lane rounded
+// as the scalar operation would be. The kernel is limited by how many instructions of the
+// contacts in flight the processor holds while one contact waits for its square roots and
+// divisions; doing x and y at once halves most of them.
+typedef double vec2 __attribute__((vector_size(16)));
+
+inline vec2 load2(const double *p) {
+  vec2 a;
+  std::memcpy(&a, p, sizeof(a));
+  return a;
+}
+
+inline void store2(double *p, const vec2 a) {
+  std::memcpy(p, &a, sizeof(a));
+}
+
+// a_x b_x + a_y b_y, added in that order
+inline double dot(const vec2 a, const vec2 b) {
+  const vec2 ab = a * b;
+  return ab[0] + ab[1];
+}
+} // namespace
 
 /* ---------------------------------------------------------------------- */
 // Everything (settings, history fix, restart) as the stock style.
@@ -65,23 +95,20 @@ void PairGranHertzHistory2d::compute(int eflag, int vflag) {
     return;
   }
   ev_init(eflag, vflag);
-  if (evflag) {
-    if (force->newton_pair)
-      eval<1, 1>();
-    else
-      eval<1, 0>();
-  } else {
-    if (force->newton_pair)
-      eval<0, 1>();
-    else
-      eval<0, 0>();
-  }
+  // [evflag][newton_pair][shear update: not in the setup's force computation]
+  using Kernel = void (PairGranHertzHistory2d::*)();
+  static constexpr Kernel kernels[2][2][2] = {
+      {{&PairGranHertzHistory2d::eval<0, 0, 0>, &PairGranHertzHistory2d::eval<0, 0, 1>},
+       {&PairGranHertzHistory2d::eval<0, 1, 0>, &PairGranHertzHistory2d::eval<0, 1, 1>}},
+      {{&PairGranHertzHistory2d::eval<1, 0, 0>, &PairGranHertzHistory2d::eval<1, 0, 1>},
+       {&PairGranHertzHistory2d::eval<1, 1, 0>, &PairGranHertzHistory2d::eval<1, 1, 1>}}};
+  (this->*kernels[evflag ? 1 : 0][force->newton_pair ? 1 : 0][update->setupflag ? 0 : 1])();
 }
 
 /* ---------------------------------------------------------------------- */
 // The contact loop: the stock Hertz law with the z components left out.
 
-template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
+template <int EVFLAG, int NEWTON_PAIR, int SHEARUPDATE> void PairGranHertzHistory2d::eval() {
   const int inum = list->inum;
   if (inum == 0) return; // no atoms here: the per-atom arrays may be unallocated
 
@@ -96,12 +123,12 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
   const int *const mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int frozenbit = freeze_group_bit;
-  const bool shearupdate = !update->setupflag;
   // the settings as locals: the stores into f, torque and the history could alias members, which
   // would otherwise be reloaded for every contact
   const double kn = this->kn, kt = this->kt, gamman = this->gamman, gammat = this->gammat;
   const double xmu = this->xmu, dt = this->dt;
-  const bool limit_damping = this->limit_damping;
+  // limit_damping as a lower bound of the normal force: none, or 0 (a maximum, not two branches)
+  const double ccel_min = limit_damping ? 0.0 : -std::numeric_limits<double>::infinity();
 
   const int *const ilist = list->ilist;
   const int *const numneigh = list->numneigh;
@@ -111,8 +138,9 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xtmp = x[3 * i], ytmp = x[3 * i + 1];
-    const double vxi = v[3 * i], vyi = v[3 * i + 1], wzi = omega[3 * i + 2];
+    const vec2 xi = load2(&x[3 * i]);
+    const vec2 vi = load2(&v[3 * i]);
+    const double wzi = omega[3 * i + 2];
     const double radi = radius[i], mi = rmass[i];
     const bool ifrozen = mask[i] & frozenbit;
     int *const touch = firsttouch[i];
@@ -120,13 +148,13 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
     // atom i's sums in registers: added in the stock order (no j of this loop is i)
-    double fxi = f[3 * i], fyi = f[3 * i + 1], tzi = torque[3 * i + 2];
+    vec2 fi = load2(&f[3 * i]);
+    double tzi = torque[3 * i + 2];
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xtmp - x[3 * j];
-      const double dely = ytmp - x[3 * j + 1];
-      const double rsq = delx * delx + dely * dely;
+      const vec2 del = xi - load2(&x[3 * j]);
+      const double rsq = dot(del, del);
       const double radj = radius[j];
       const double radsum = radi + radj;
       double *const shear = &allshear[3 * jj];
@@ -135,8 +163,7 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
       if (rsq >= radsum * radsum || (ifrozen && jfrozen)) {
         // not touching, or both grains frozen (no force either feels): no contact
         touch[jj] = 0;
-        shear[0] = 0.0;
-        shear[1] = 0.0;
+        store2(shear, vec2{0.0, 0.0});
         shear[2] = 0.0;
         continue;
       }
@@ -146,16 +173,14 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
       const double rsqinv = 1.0 / rsq;
 
       // relative velocity, its normal projection and the tangential rest
-      const double vr1 = vxi - v[3 * j];
-      const double vr2 = vyi - v[3 * j + 1];
-      const double vnnr = vr1 * delx + vr2 * dely;
-      const double vt1 = vr1 - delx * vnnr * rsqinv;
-      const double vt2 = vr2 - dely * vnnr * rsqinv;
+      const vec2 vr = vi - load2(&v[3 * j]);
+      const double vnnr = dot(vr, del);
+      const vec2 vt = vr - del * vnnr * rsqinv;
 
-      // relative spin (z only) and the tangential velocity at the contact point
+      // relative spin (z only) and the tangential velocity at the contact point:
+      // vt + (dely, -delx) wr3
       const double wr3 = (radi * wzi + radj * omega[3 * j + 2]) * rinv;
-      const double vtr1 = vt1 + dely * wr3;
-      const double vtr2 = vt2 - delx * wr3;
+      const vec2 vtr = vt + vec2{del[1], -del[0]} * wr3;
 
       // effective mass; a frozen partner counts as infinitely heavy
       double meff;
@@ -172,60 +197,48 @@ template <int EVFLAG, int NEWTON_PAIR> void PairGranHertzHistory2d::eval() {
       double ccel = kn * overlap * rinv - damp;
       const double polyhertz = sqrt(overlap * radi * radj / radsum);
       ccel *= polyhertz;
-      if (limit_damping && (ccel < 0.0)) ccel = 0.0;
+      if (ccel < ccel_min) ccel = ccel_min;
 
       // tangential displacement: accumulate, then rotate into the tangent plane
       touch[jj] = 1;
-      double s1 = shear[0], s2 = shear[1];
-      if (shearupdate) {
-        s1 += vtr1 * dt;
-        s2 += vtr2 * dt;
-      }
-      const bool sheared = s1 * s1 + s2 * s2 != 0.0; // the stock |shear| != 0 (before rotation)
-      const double rsht = (s1 * delx + s2 * dely) * rsqinv;
-      if (shearupdate) {
-        s1 -= rsht * delx;
-        s2 -= rsht * dely;
-      }
+      vec2 s = load2(shear);
+      if (SHEARUPDATE) s += vtr * dt;
+      const vec2 s_unrotated = s; // for the stock |shear| != 0 test
+      const double rsht = dot(s, del) * rsqinv;
+      if (SHEARUPDATE) s -= del * rsht;
 
       // tangential force = shear + tangential velocity damping, at most mu times the normal one
       const double mgt = meff * gammat;
-      double fs1 = -polyhertz * (kt * s1 + mgt * vtr1);
-      double fs2 = -polyhertz * (kt * s2 + mgt * vtr2);
-      const double fssq = fs1 * fs1 + fs2 * fs2;
+      vec2 fs = -polyhertz * (kt * s + mgt * vtr);
+      const double fssq = dot(fs, fs);
       const double fn = xmu * fabs(ccel * r);
       if (fssq > fn * fn) {
-        if (sheared) {
+        if (dot(s_unrotated, s_unrotated) != 0.0) {
           const double scale = fn / sqrt(fssq);
-          const double d1 = mgt * vtr1 / kt, d2 = mgt * vtr2 / kt;
-          s1 = scale * (s1 + d1) - d1;
-          s2 = scale * (s2 + d2) - d2;
-          fs1 *= scale;
-          fs2 *= scale;
+          const vec2 d = mgt * vtr / kt;
+          s = scale * (s + d) - d;
+          fs *= scale;
         } else {
-          fs1 = fs2 = 0.0;
+          fs = vec2{0.0, 0.0};
         }
       }
-      shear[0] = s1;
-      shear[1] = s2;
+      store2(shear, s);
 
-      // forces and the z torque
-      const double fx = delx * ccel + fs1;
-      const double fy = dely * ccel + fs2;
-      const double tor3 = rinv * (delx * fs2 - dely * fs1);
-      fxi += fx;
-      fyi += fy;
+      // forces and the z torque, rinv (delx fs_y - dely fs_x)
+      const vec2 fij = del * ccel + fs;
+      const vec2 cross = del * vec2{fs[1], fs[0]};
+      const double tor3 = rinv * (cross[0] - cross[1]);
+      fi += fij;
       tzi -= radi * tor3;
       if (NEWTON_PAIR || j < nlocal) {
-        f[3 * j] -= fx;
-        f[3 * j + 1] -= fy;
+        store2(&f[3 * j], load2(&f[3 * j]) - fij);
         torque[3 * j + 2] -= radj * tor3;
       }
 
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, 0.0, delx, dely, 0.0);
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fij[0], fij[1], 0.0, del[0], del[1], 0.0);
     }
-    f[3 * i] = fxi;
-    f[3 * i + 1] = fyi;
+    store2(&f[3 * i], fi);
     torque[3 * i + 2] = tzi;
   }
 }

@@ -24,7 +24,7 @@ class PairGranHertzHistory2d : public PairGranHertzHistory {
   void init_style() override;
 
  protected:
-  template <int EVFLAG, int NEWTON_PAIR> void eval();
+  template <int EVFLAG, int NEWTON_PAIR, int SHEARUPDATE> void eval();
 };
 
 } // namespace LAMMPS_NS
