@@ -95,14 +95,26 @@ void PairGranHertzHistory2d::compute(int eflag, int vflag) {
     return;
   }
   ev_init(eflag, vflag);
-  // [evflag][newton_pair][shear update: not in the setup's force computation]
-  using Kernel = void (PairGranHertzHistory2d::*)();
-  static constexpr Kernel kernels[2][2][2] = {
-      {{&PairGranHertzHistory2d::eval<0, 0, 0>, &PairGranHertzHistory2d::eval<0, 0, 1>},
-       {&PairGranHertzHistory2d::eval<0, 1, 0>, &PairGranHertzHistory2d::eval<0, 1, 1>}},
-      {{&PairGranHertzHistory2d::eval<1, 0, 0>, &PairGranHertzHistory2d::eval<1, 0, 1>},
-       {&PairGranHertzHistory2d::eval<1, 1, 0>, &PairGranHertzHistory2d::eval<1, 1, 1>}}};
-  (this->*kernels[evflag ? 1 : 0][force->newton_pair ? 1 : 0][update->setupflag ? 0 : 1])();
+  // one kernel per (evflag, newton_pair, shear update: not in the setup's force computation)
+  const int which = (evflag ? 4 : 0) + (force->newton_pair ? 2 : 0) + (update->setupflag ? 0 : 1);
+  switch (which) {
+  case 0:
+    return eval<0, 0, 0>();
+  case 1:
+    return eval<0, 0, 1>();
+  case 2:
+    return eval<0, 1, 0>();
+  case 3:
+    return eval<0, 1, 1>();
+  case 4:
+    return eval<1, 0, 0>();
+  case 5:
+    return eval<1, 0, 1>();
+  case 6:
+    return eval<1, 1, 0>();
+  default:
+    return eval<1, 1, 1>();
+  }
 }
 
 /* ---------------------------------------------------------------------- */
