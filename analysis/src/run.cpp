@@ -25,15 +25,32 @@ std::optional<double> bar_width(const std::string &shape) {
   return w;
 }
 
-RunMeta meta_from_title(const std::string &title, RunMeta m) {
+namespace {
+
+// The key=value fields after "SiloCSD scene" in a series title (in.silo's scene line), each with
+// its whole token for messages; nullopt when the title has no scene.
+struct SceneField {
+  std::string tok, key, value;
+};
+std::optional<std::vector<SceneField>> scene_fields(const std::string &title) {
   const auto at = title.find("SiloCSD scene");
-  if (at == std::string::npos) return m;
+  if (at == std::string::npos) return std::nullopt;
+  std::vector<SceneField> out;
   std::istringstream in(title.substr(at));
   std::string tok;
   while (in >> tok) {
     const auto eq = tok.find('=');
-    if (eq == std::string::npos) continue;
-    const std::string key = tok.substr(0, eq), value = tok.substr(eq + 1);
+    if (eq != std::string::npos) out.push_back({tok, tok.substr(0, eq), tok.substr(eq + 1)});
+  }
+  return out;
+}
+
+} // namespace
+
+RunMeta meta_from_title(const std::string &title, RunMeta m) {
+  const auto fields = scene_fields(title);
+  if (!fields) return m;
+  for (const auto &[tok, key, value] : *fields) {
     const auto bad = [&](const char *what) {
       return InputError("The scene field " + quote_text(tok) + " in the title " +
                         quote_text(title, 200) + " is not " + what + "; give --" + key +
@@ -68,14 +85,9 @@ RunMeta meta_from_title(const std::string &title, RunMeta m) {
 
 void grains_from_title(const std::string &title, SeriesOptions &opt, bool mass_given,
                        bool per_grain_given) {
-  const auto at = title.find("SiloCSD scene");
-  if (at == std::string::npos) return;
-  std::istringstream in(title.substr(at));
-  std::string tok;
-  while (in >> tok) {
-    const auto eq = tok.find('=');
-    if (eq == std::string::npos) continue;
-    const std::string key = tok.substr(0, eq), value = tok.substr(eq + 1);
+  const auto fields = scene_fields(title);
+  if (!fields) return;
+  for (const auto &[tok, key, value] : *fields) {
     if (key != "grain_mass" && key != "dispersity") continue;
     double x = 0;
     const auto end = value.data() + value.size();

@@ -9,9 +9,8 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 
-from docs_check import CSD, REPO, check, read
+from docs_check import CSD, REPO, check, read, run
 
 
 def test_report_regenerates(tmp):
@@ -32,14 +31,5 @@ def test_report_regenerates(tmp):
           "the template's directory keeps only the template")
 
 
-def main():
-    if not CSD:
-        print("no csd: set SILO_CSD")
-        return 1
-    with tempfile.TemporaryDirectory() as tmp:
-        test_report_regenerates(tmp)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(test_report_regenerates))

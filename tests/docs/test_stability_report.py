@@ -8,9 +8,8 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 
-from docs_check import CSD, REPO, check, read
+from docs_check import CSD, REPO, check, read, run
 
 OUTPUTS = ["stability.md", "stability/budget.json", "stability/budget_kn2e8.json",
            "stability/error_vs_core.csv", "stability/error_vs_core_kn2e8.csv"]
@@ -38,14 +37,5 @@ def test_report_regenerates(tmp):
           "the study's own files beside the figures are left in place")
 
 
-def main():
-    if not CSD:
-        print("no csd: set SILO_CSD")
-        return 1
-    with tempfile.TemporaryDirectory() as tmp:
-        test_report_regenerates(tmp)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run(test_report_regenerates))
