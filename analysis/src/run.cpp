@@ -50,10 +50,13 @@ std::optional<std::vector<SceneField>> scene_fields(const std::string &title) {
 RunMeta meta_from_title(const std::string &title, RunMeta m) {
   const auto fields = scene_fields(title);
   if (!fields) return m;
-  for (const auto &[tok, key, value] : *fields) {
+  for (const auto &f : *fields) {
+    const auto &key = f.key;
+    const auto &value = f.value;
+    // f, not a structured binding: a lambda may not capture those before C++20 (clang refuses).
     const auto bad = [&](const char *what) {
-      return InputError("The scene field " + quote_text(tok) + " in the title " +
-                        quote_text(title, 200) + " is not " + what + "; give --" + key +
+      return InputError("The scene field " + quote_text(f.tok) + " in the title " +
+                        quote_text(title, 200) + " is not " + what + "; give --" + f.key +
                         " instead.");
     };
     double x = 0;
