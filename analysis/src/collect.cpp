@@ -65,7 +65,18 @@ std::string scenes_tsv(const std::vector<std::string> &runs_dirs) {
 // Rows of update replace those of old with the same key; all sorted by key.
 std::string merge_tables(const std::string &old, const std::string &update, char sep,
                          const std::string &old_path) {
-  const auto o = text_lines(old), u = text_lines(update);
+  auto o = text_lines(old);
+  const auto u = text_lines(update);
+  // csd appends new columns at the end: older rows get them as empty cells
+  if (!o.empty() && !u.empty() && u.front().size() > o.front().size() &&
+      u.front().compare(0, o.front().size() + 1, o.front() + sep) == 0) {
+    const std::string pad(
+        std::count(u.front().begin() + static_cast<long>(o.front().size()), u.front().end(), sep),
+        sep);
+    for (std::size_t i = 1; i < o.size(); ++i)
+      o[i] += pad;
+    o.front() = u.front();
+  }
   if (o.empty() || u.empty() || o.front() != u.front())
     throw InputError(old_path +
                      " has other columns than csd's table now; rerun the scenes and collect them "

@@ -206,7 +206,10 @@ std::vector<ShapeFit> fit_by_shape(const std::vector<RunRow> &runs, double g,
         continue;
       }
       f.sources.push_back(r->source);
-      pts.push_back({g * r->Q_mass(), g * r->Q_mass_err(), std::fabs(r->dFdt), r->dFdt_err});
+      // the noise errors: the slow change of a non-steady discharge moves a point along the
+      // ray through the origin, not off the line
+      pts.push_back(
+          {g * r->Q_mass(), g * r->Q_mass_err_noise(), std::fabs(r->dFdt), r->dFdt_err_noise()});
     }
     if (!pts.empty()) f.origin = fit_through_origin(pts);
     if (pts.size() >= 3) f.free = fit_york(pts);

@@ -7,6 +7,7 @@
 #include <gsl/gsl_fft_halfcomplex.h>
 #include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_statistics_double.h>
 
 #include <algorithm>
 #include <cmath>
@@ -244,6 +245,25 @@ LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, st
   }
   count_error(o.f, z, eps);
   return o.f;
+}
+
+double batch_rate_err(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                      std::size_t end, std::size_t batches) {
+  if (end > t.size() || end > y.size() || begin > end)
+    throw AnalysisError("batch_rate_err: bad range.");
+  const std::size_t span = end - begin - (end > begin ? 1 : 0); // intervals in the window
+  if (batches < 2 || span < 2 * batches)
+    throw AnalysisError("Batch means need at least 2 batches of 2 intervals each; the window has " +
+                        std::to_string(span) + " intervals for " + std::to_string(batches) +
+                        " batches.");
+  std::vector<double> rate(batches);
+  for (std::size_t k = 0; k < batches; ++k) {
+    const std::size_t a = begin + k * span / batches, b = begin + (k + 1) * span / batches;
+    rate[k] = (y[b] - y[a]) / (t[b] - t[a]);
+  }
+  const double sd = gsl_stats_sd(rate.data(), 1, batches);
+  return sd / std::sqrt(static_cast<double>(batches)) *
+         gsl_cdf_tdist_Pinv(kOneSigmaQuantile, static_cast<double>(batches - 1));
 }
 
 } // namespace csd

@@ -55,7 +55,9 @@ Spread spread(const std::vector<double> &values, const std::vector<double> &erro
 RunCsd run_csd(const RunRow &r, double g) {
   const double q = g * r.Q_mass();
   const double c = std::fabs(r.dFdt) / q;
-  const double rel_f = r.dFdt_err / std::fabs(r.dFdt), rel_q = r.Q_err / r.Q;
+  // the noise errors: a non-steady discharge's slow change moves both rates together
+  const double rel_f = r.dFdt_err_noise() / std::fabs(r.dFdt),
+               rel_q = r.Q_mass_err_noise() / r.Q_mass();
   return {c, c * std::hypot(rel_f, rel_q)};
 }
 

@@ -128,6 +128,7 @@ RunRow to_row(const RunResult &r) {
   }
   row.Q_drift = r.Q_drift;
   row.Q_drift_err = r.Q_drift_err;
+  row.rate_slow = r.rate_slow;
   row.reliable = r.flow.reliable && (!r.has_force || r.force.reliable);
   row.clogged = r.window.clogged;
   row.start_reason = r.window.start_reason;
@@ -184,19 +185,42 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
   return r;
 }
 
+// Batches of a non-steady window for the rate's slow error: four quarters, the resolution at
+// which the slowing of the low obstacles' flow shows (bar10 at W = 6 d, L = 7.9 d: quarter
+// rates 8.7 / 8.8 / 7.5 / 6.5), with 3 degrees of freedom for Student's t.
+constexpr std::size_t kSlowBatches = 4;
+
+// A discharge that is not steady gives each run its own history of the rate, so that the
+// replicas' Q scatter by more than the noise about the window's mean rate (Q pull sd 2.6 for
+// bar10 at W = 6 d, L = 7.9 d). The batch-means error of the mean rate holds that slow change;
+// its excess over fit_count's error, relative to Q, is rate_slow, and |dF/dt|, which follows Q
+// (|dF/dt| = g C_SD Q), carries the same relative error.
+void add_slow_error(const Series &s, RunResult &r) {
+  const Window &w = r.window;
+  if (w.end < w.begin + 2 * kSlowBatches + 1) return;
+  const double eb = batch_rate_err(s.t, s.grains, w.begin, w.end, kSlowBatches);
+  const double e = r.flow.slope_err, q = r.flow.slope;
+  r.rate_slow = std::sqrt(std::max(eb * eb - e * e, 0.0)) / q;
+  r.flow.slope_err = std::hypot(e, r.rate_slow * q);
+  if (r.has_force) r.force.slope_err = std::hypot(r.force.slope_err, r.rate_slow * r.force.slope);
+}
+
 RunResult analyse_run(const Series &s, const WindowOptions &wopt, const RunMeta &meta) {
   check_shape(meta.shape);
   RunResult r = analyse_span(s, find_window(s, wopt, meta.ngrains), meta);
   if (std::fabs(r.Q_drift) > wopt.steady_drift &&
       std::fabs(r.Q_drift) > wopt.break_sigma * r.Q_drift_err) {
+    add_slow_error(s, r);
     auto pct = [](double x) { return std::to_string(static_cast<int>(std::lround(100 * x))); };
-    r.window.diagnostic += std::string(r.window.diagnostic.empty() ? "" : "; ") +
-                           "the outflow rate changes by " + pct(r.Q_drift) + " +- " +
-                           pct(r.Q_drift_err) +
-                           " % from the window's start to its end (more "
-                           "than the steady " +
-                           pct(wopt.steady_drift) +
-                           " %): the discharge is not steady, and Q is the window's mean rate";
+    r.window.diagnostic +=
+        std::string(r.window.diagnostic.empty() ? "" : "; ") + "the outflow rate changes by " +
+        pct(r.Q_drift) + " +- " + pct(r.Q_drift_err) +
+        " % from the window's start to its end (more than the steady " + pct(wopt.steady_drift) +
+        " %): the discharge is not steady, Q is the window's mean rate, and "
+        "the errors of Q and dF/dt hold the rate's slow change (" +
+        pct(r.rate_slow) +
+        " %, from the rates of the window's quarters; "
+        "C_SD's error does not)";
   }
   return r;
 }

@@ -98,18 +98,18 @@ std::string fmt(double v, int prec = 6) {
   return o.str();
 }
 
-// The columns of `csd run --csv`; ngrains, Q_drift and Q_drift_err last (added later), so that
-// scripts reading the table by column number keep working.
-const char *kRunColumns[] = {"source",     "shape",    "W",
-                             "L",          "seed",     "tmin",
-                             "tmax",       "n",        "mass_per_grain",
-                             "Q",          "Q_err",    "Q_err_ols",
-                             "r_M",        "Q_mass",   "Q_mass_err",
-                             "dFdt",       "dFdt_err", "dFdt_err_ols",
-                             "r_F",        "tau_F",    "has_force",
-                             "reliable",   "clogged",  "start_reason",
-                             "end_reason", "ngrains",  "Q_drift",
-                             "Q_drift_err"};
+// The columns of `csd run --csv`; ngrains, Q_drift, Q_drift_err and rate_slow last (added later),
+// so that scripts reading the table by column number keep working.
+const char *kRunColumns[] = {"source",      "shape",    "W",
+                             "L",           "seed",     "tmin",
+                             "tmax",        "n",        "mass_per_grain",
+                             "Q",           "Q_err",    "Q_err_ols",
+                             "r_M",         "Q_mass",   "Q_mass_err",
+                             "dFdt",        "dFdt_err", "dFdt_err_ols",
+                             "r_F",         "tau_F",    "has_force",
+                             "reliable",    "clogged",  "start_reason",
+                             "end_reason",  "ngrains",  "Q_drift",
+                             "Q_drift_err", "rate_slow"};
 
 // An integer field (seed, ngrains, n) of a run record, 0 when absent; a JSON number of any kind
 // is read as a double first, since converting one beyond the integer's range would be undefined.
@@ -153,6 +153,7 @@ RunRow row_from_json(const json &j, const std::string &path) {
     }
     r.Q_drift = j.value("Q_drift", std::nan(""));
     r.Q_drift_err = j.value("Q_drift_err", std::nan(""));
+    r.rate_slow = j.value("rate_slow", std::nan(""));
     r.reliable = j.value("reliable", true);
     r.clogged = j.value("clogged", false);
     r.start_reason = j.value("start_reason", std::string());
@@ -216,6 +217,7 @@ json run_json(const RunRow &r, const Units &u) {
     j["Q_drift"] = r.Q_drift;
     j["Q_drift_err"] = r.Q_drift_err;
   }
+  if (std::isfinite(r.rate_slow)) j["rate_slow"] = r.rate_slow;
   j["reliable"] = r.reliable;
   j["clogged"] = r.clogged;
   j["start_reason"] = r.start_reason;
@@ -241,9 +243,10 @@ void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Uni
   for (const char *c : kRunColumns) {
     const std::string name = c;
     const bool unit = name != "source" && name != "shape" && name != "seed" && name != "ngrains" &&
-                      name.rfind("Q_drift", 0) != 0 && name != "n" && name.rfind("r_", 0) != 0 &&
-                      name != "tau_F" && name != "has_force" && name != "reliable" &&
-                      name != "clogged" && name.find("reason") == std::string::npos;
+                      name.rfind("Q_drift", 0) != 0 && name != "rate_slow" && name != "n" &&
+                      name.rfind("r_", 0) != 0 && name != "tau_F" && name != "has_force" &&
+                      name != "reliable" && name != "clogged" &&
+                      name.find("reason") == std::string::npos;
     os << (first ? "" : ",") << name << (u.si && unit ? "_SI" : "");
     first = false;
   }

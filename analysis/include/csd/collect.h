@@ -20,8 +20,9 @@ constexpr const char *kScenesHeader =
 std::string scenes_tsv(const std::vector<std::string> &runs_dirs);
 
 // The committed table `old` with the rows of `update` merged in: rows are keyed by their first
-// field (sep-separated), update's win, and the rows come sorted by key after the header. Throws
-// InputError naming `old_path` when the headers differ.
+// field (sep-separated), update's win, and the rows come sorted by key after the header. When
+// update's header is old's with columns added at the end, old's rows get those as empty cells;
+// any other difference of the headers throws InputError naming `old_path`.
 std::string merge_tables(const std::string &old, const std::string &update, char sep,
                          const std::string &old_path);
 

@@ -60,6 +60,16 @@ inline LineFit fit_line(const std::vector<double> &t, const std::vector<double> 
 LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
                   std::size_t end);
 
+// The error of the mean rate of a cumulative series y over [begin, end) from batch means: the
+// window cut into `batches` consecutive pieces of (nearly) equal length, the rate of each
+// (its increment over its span), and the spread of those rates over sqrt(batches), widened by
+// Student's t with batches - 1 degrees of freedom to a 68.3 % interval (unit of y per unit of
+// t). It assumes nothing about the noise below a batch's length, so it holds a slow change of
+// the rate that fit_count's short-lag sum does not. Throws AnalysisError for fewer than 2
+// batches or fewer than 2 points per batch.
+double batch_rate_err(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                      std::size_t end, std::size_t batches);
+
 // Normalised autocorrelation rho(k), k = 0..n-1, of x minus its mean (FFT, O(n log n)).
 std::vector<double> autocorrelation(const std::vector<double> &x);
 

@@ -7,6 +7,7 @@
 #include "csd/series.h"
 #include "csd/window.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -44,6 +45,10 @@ struct RunResult {
   // negative when the flow slows; 0 in a steady discharge) and its error; NaN for a window of
   // fewer than 4 points
   double Q_drift = std::nan(""), Q_drift_err = std::nan("");
+  // relative error (dimensionless) that a discharge which is not steady adds to Q and |dF/dt|
+  // alike: the rate's slow change, from batch means (see analyse_run); 0 when steady. Both
+  // rates carry it in flow.slope_err and force.slope_err; C_SD, their ratio, does not.
+  double rate_slow = 0;
   double Q() const { return flow.slope; }
   double Q_err() const { return flow.slope_err; }
   double Q_mass() const { return flow.slope * mass_per_grain; } // rho d^3 per time unit
@@ -63,11 +68,26 @@ struct RunRow {
   double tau_F = 1;                                         // samples
   // RunResult::Q_drift (dimensionless); NaN (an empty cell) in tables written before it
   double Q_drift = std::nan(""), Q_drift_err = std::nan("");
+  // RunResult::rate_slow (dimensionless), part of Q_err and dFdt_err; NaN (an empty cell) in
+  // tables written before it, whose errors hold none
+  double rate_slow = std::nan("");
   bool has_force = true, reliable = true, clogged = false;
   std::string start_reason, end_reason;
   std::string diagnostic; // Window::diagnostic; not in the CSV table
   double Q_mass() const { return Q * mass_per_grain; }
   double Q_mass_err() const { return Q_err * mass_per_grain; }
+  // The errors without the slow part common to both rates (rate_slow): the noise about the
+  // window's mean rates, which is what C_SD = |dF/dt| / (g Q) and a fit of |dF/dt| against Q
+  // see, since a slow change of the flow moves both along the same ray through the origin.
+  double Q_mass_err_noise() const { return without_slow(Q_err, Q) * mass_per_grain; }
+  double dFdt_err_noise() const { return without_slow(dFdt_err, dFdt); }
+
+ private:
+  double without_slow(double err, double value) const {
+    if (!(std::isfinite(rate_slow) && rate_slow > 0)) return err;
+    const double s = rate_slow * value;
+    return std::sqrt(std::max(err * err - s * s, 0.0));
+  }
 };
 
 RunRow to_row(const RunResult &r);

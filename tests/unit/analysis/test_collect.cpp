@@ -19,6 +19,13 @@ TEST(Collect, MergeTables) {
   EXPECT_EQ(csd::merge_tables("k\tv\nx\t1\n", "k\tv\nx\t2\n", '\t', "old.tsv"), "k\tv\nx\t2\n");
   expect_error<csd::InputError>([] { csd::merge_tables("k,v\n", "k,w\n", ',', "old.csv"); },
                                 {"old.csv has other columns", "--replace"});
+  // columns added at the end: empty cells in the old rows; a column added inside is refused
+  EXPECT_EQ(csd::merge_tables("k,v\nb,1\na,2\n", "k,v,w,x\na,3,4,5\n", ',', "old.csv"),
+            "k,v,w,x\na,3,4,5\nb,1,,\n");
+  expect_error<csd::InputError>([] { csd::merge_tables("k,v\n", "k,w,v\n", ',', "old.csv"); },
+                                {"old.csv has other columns"});
+  expect_error<csd::InputError>([] { csd::merge_tables("k,v\n", "k,vw\n", ',', "old.csv"); },
+                                {"old.csv has other columns"});
 }
 
 // One row per scene.done, its keys in the header's order, the wall time from scene.wall.
