@@ -52,6 +52,7 @@ add_library(csd STATIC
   src/avalanche.cpp
   src/avalanche_table.cpp
   src/replicas.cpp
+  src/beyond.cpp
   src/budget.cpp
   src/csdmodel.cpp
   src/report.cpp
@@ -81,6 +82,7 @@ add_executable(csd_cli
   cli/exit.cpp
   cli/avalanches.cpp
   cli/replicas.cpp
+  cli/beyond.cpp
   cli/shapes.cpp
   cli/report.cpp
   cli/report_avalanches.cpp

@@ -2,6 +2,7 @@
 // A thin layer over the csd library: each subcommand's options and body are in its own file.
 #include "avalanches.h"
 #include "beverloo.h"
+#include "beyond.h"
 #include "causes.h"
 #include "collect.h"
 #include "convergence.h"
@@ -65,6 +66,7 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_exit, csdcli::cmd_exit),
         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
         add(app, csdcli::add_replicas, csdcli::cmd_replicas),
+        add(app, csdcli::add_beyond, csdcli::cmd_beyond),
         add(app, csdcli::add_causes, csdcli::cmd_causes),
         add(app, csdcli::add_shapes, csdcli::cmd_shapes),
         add(app, csdcli::add_report, csdcli::cmd_report),

@@ -73,6 +73,14 @@ RunMeta meta_from_title(const std::string &title, RunMeta m) {
       if (!number || x != std::floor(x) || std::fabs(x) > 9e18) throw bad("an integer");
       m.seed = static_cast<long>(x);
     }
+    if (key == "box_w" || key == "grain_d") {
+      if (!number || x <= 0) throw bad("a length > 0");
+      (key == "box_w" ? m.box_w : m.grain_d) = x;
+    }
+    if (key == "dispersity") {
+      if (!number || x < 0 || x >= 2) throw bad("a number from 0 to below 2");
+      m.dispersity = x;
+    }
     if (key == "ngrains") {
       if (!number || x != std::floor(x) || x < 1 || x > 9e18) throw bad("an integer >= 1");
       m.ngrains = static_cast<long>(x);

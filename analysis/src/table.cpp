@@ -98,18 +98,20 @@ std::string fmt(double v, int prec = 6) {
   return o.str();
 }
 
-// The columns of `csd run --csv`; ngrains, Q_drift, Q_drift_err and rate_slow last (added later),
+// The columns of `csd run --csv`; ngrains, Q_drift, Q_drift_err, rate_slow and the scene's size
+// (box_w, grain_d, dispersity) last (added later),
 // so that scripts reading the table by column number keep working.
-const char *kRunColumns[] = {"source",      "shape",    "W",
-                             "L",           "seed",     "tmin",
-                             "tmax",        "n",        "mass_per_grain",
-                             "Q",           "Q_err",    "Q_err_ols",
-                             "r_M",         "Q_mass",   "Q_mass_err",
-                             "dFdt",        "dFdt_err", "dFdt_err_ols",
-                             "r_F",         "tau_F",    "has_force",
-                             "reliable",    "clogged",  "start_reason",
-                             "end_reason",  "ngrains",  "Q_drift",
-                             "Q_drift_err", "rate_slow"};
+const char *kRunColumns[] = {"source",      "shape",     "W",
+                             "L",           "seed",      "tmin",
+                             "tmax",        "n",         "mass_per_grain",
+                             "Q",           "Q_err",     "Q_err_ols",
+                             "r_M",         "Q_mass",    "Q_mass_err",
+                             "dFdt",        "dFdt_err",  "dFdt_err_ols",
+                             "r_F",         "tau_F",     "has_force",
+                             "reliable",    "clogged",   "start_reason",
+                             "end_reason",  "ngrains",   "Q_drift",
+                             "Q_drift_err", "rate_slow", "box_w",
+                             "grain_d",     "dispersity"};
 
 // An integer field (seed, ngrains, n) of a run record, 0 when absent; a JSON number of any kind
 // is read as a double first, since converting one beyond the integer's range would be undefined.
@@ -131,6 +133,10 @@ RunRow row_from_json(const json &j, const std::string &path) {
     r.meta.L = j.value("L", 0.0);
     r.meta.seed = static_cast<long>(integer_field(j, "seed", -kMaxCount, path));
     r.meta.ngrains = static_cast<long>(integer_field(j, "ngrains", 0, path));
+    // absent in tables written before csd read them: the paper's scene, the only one then
+    r.meta.box_w = j.value("box_w", kSiloWidth);
+    r.meta.grain_d = j.value("grain_d", 1.0);
+    r.meta.dispersity = j.value("dispersity", 0.0);
     if (j.value("units", std::string("reduced")) != "reduced")
       throw ParseError(path, 0,
                        "this result is in SI units; `csd fit` needs the reduced-unit "
@@ -194,6 +200,9 @@ json run_json(const RunRow &r, const Units &u) {
   j["L"] = r.meta.L * u.length();
   j["seed"] = r.meta.seed;
   j["ngrains"] = r.meta.ngrains;
+  j["box_w"] = r.meta.box_w * u.length();
+  j["grain_d"] = r.meta.grain_d * u.length();
+  j["dispersity"] = r.meta.dispersity;
   j["units"] = u.si ? "SI" : "reduced";
   j["tmin"] = r.tmin * tt;
   j["tmax"] = r.tmax * tt;
@@ -243,10 +252,10 @@ void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Uni
   for (const char *c : kRunColumns) {
     const std::string name = c;
     const bool unit = name != "source" && name != "shape" && name != "seed" && name != "ngrains" &&
-                      name.rfind("Q_drift", 0) != 0 && name != "rate_slow" && name != "n" &&
-                      name.rfind("r_", 0) != 0 && name != "tau_F" && name != "has_force" &&
-                      name != "reliable" && name != "clogged" &&
-                      name.find("reason") == std::string::npos;
+                      name.rfind("Q_drift", 0) != 0 && name != "rate_slow" &&
+                      name != "dispersity" && name != "n" && name.rfind("r_", 0) != 0 &&
+                      name != "tau_F" && name != "has_force" && name != "reliable" &&
+                      name != "clogged" && name.find("reason") == std::string::npos;
     os << (first ? "" : ",") << name << (u.si && unit ? "_SI" : "");
     first = false;
   }

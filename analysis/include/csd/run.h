@@ -31,6 +31,10 @@ struct RunMeta {
   double L = 0; // exit plane to the obstacle's lowest point, d
   long seed = 0;
   long ngrains = 0; // grains poured into the silo (in.silo's ngrains), 0 = unknown
+  // the scene's size (in.silo's box_w, grain_d, dispersity; the paper's scene by default)
+  double box_w = kSiloWidth; // silo width, d
+  double grain_d = 1;        // mean diameter of the moving grains, d
+  double dispersity = 0;     // their diameters uniform in grain_d [1 - s/2, 1 + s/2] (s)
 };
 
 struct RunResult {

@@ -21,6 +21,7 @@ add_executable(csd_tests
   test_shape_table.cpp
   test_thresholds.cpp
   test_drift.cpp
+  test_beyond.cpp
   test_report.cpp
   test_causes.cpp
   test_report_tables.cpp
