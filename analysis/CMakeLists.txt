@@ -86,6 +86,7 @@ add_executable(csd_cli
   cli/shapes.cpp
   cli/report.cpp
   cli/report_avalanches.cpp
+  cli/report_beyond.cpp
   cli/report_stability.cpp
   cli/report_performance.cpp
   cli/causes.cpp

@@ -23,6 +23,10 @@ if(SILO_BUILD_ANALYSIS)
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/test_performance_report.py)
   set_tests_properties(docs.test_performance_report PROPERTIES TIMEOUT 60
     ENVIRONMENT "SILO_CSD=$<TARGET_FILE:csd_cli>")
+  add_test(NAME docs.test_beyond_report
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/test_beyond_report.py)
+  set_tests_properties(docs.test_beyond_report PROPERTIES TIMEOUT 120
+    ENVIRONMENT "SILO_CSD=$<TARGET_FILE:csd_cli>")
   add_test(NAME docs.test_stability_report
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/test_stability_report.py)
   set_tests_properties(docs.test_stability_report PROPERTIES TIMEOUT 120

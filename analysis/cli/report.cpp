@@ -23,6 +23,7 @@ struct Report {
 const std::map<std::string, Report> &report_builders() {
   static const std::map<std::string, Report> b = {
       {"avalanches", {avalanches_report, "avalanches/figs", true}},
+      {"beyond", {beyond_report, "beyond/figs", true}},
       // no figures: the directory holds the template only
       {"performance", {performance_report, "performance", false}},
       {"reproduction", {reproduction_report, "reproduction/figs", true}},

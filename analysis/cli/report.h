@@ -35,6 +35,7 @@ csd::Renderers avalanches_report(const ReportPaths &paths);
 csd::Renderers stability_report(const ReportPaths &paths);
 csd::Renderers reproduction_report(const ReportPaths &paths);
 csd::Renderers performance_report(const ReportPaths &paths);
+csd::Renderers beyond_report(const ReportPaths &paths);
 
 // Registers `report` on app, filling opt when parsed.
 CLI::App *add_report(CLI::App &app, ReportOptions &opt);

@@ -91,20 +91,37 @@ void write_beyond_csv(std::ostream &os, const std::vector<BeyondRow> &rows) {
 }
 
 /* ---------------------------------------------------------------------- */
+// The reference at r's L, or the weighted mean of the differences at each of r's L.
+std::optional<Shift> shift_from_reference(const std::vector<BeyondRow> &rows, const BeyondRow &r) {
+  if (r.study == "reference") return std::nullopt;
+  auto at = [&](const BeyondRow &s) -> std::optional<Shift> {
+    for (const auto &o : rows)
+      if (o.study == "reference" && o.shape == s.shape && o.W == s.W && o.L == s.L)
+        return Shift{s.csd - o.csd, std::hypot(s.csd_err, o.csd_err)};
+    return std::nullopt;
+  };
+  if (!std::isnan(r.L)) return at(r);
+  double sw = 0, swd = 0;
+  for (const auto &s : rows)
+    if (s.study == r.study && s.shape == r.shape && s.W == r.W && s.box_w == r.box_w &&
+        s.grain_d == r.grain_d && s.dispersity == r.dispersity && !std::isnan(s.L))
+      if (const auto d = at(s)) {
+        const double w = 1 / (d->err * d->err);
+        sw += w;
+        swd += w * d->diff;
+      }
+  if (sw == 0) return std::nullopt;
+  return Shift{swd / sw, 1 / std::sqrt(sw)};
+}
+
+/* ---------------------------------------------------------------------- */
 void write_beyond_markdown(std::ostream &os, const std::vector<BeyondRow> &rows) {
-  os << "| study | shape | box_w | grain_d | dispersity | W | L | runs | C_SD | against the "
-        "reference |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  os << "| study | shape | box_w | grain_d | dispersity | W | L | runs | C_SD | minus the paper's "
+        "scene |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &r : rows) {
     std::string vs;
-    if (r.study != "reference") {
-      const auto ref = std::find_if(rows.begin(), rows.end(), [&](const BeyondRow &o) {
-        return o.study == "reference" && o.shape == r.shape && o.W == r.W &&
-               (o.L == r.L || (std::isnan(o.L) && std::isnan(r.L)));
-      });
-      if (ref != rows.end())
-        vs = fmt::format("{:+.3f} ({:+.1f} sigma)", r.csd - ref->csd,
-                         (r.csd - ref->csd) / std::hypot(r.csd_err, ref->csd_err));
-    }
+    if (const auto d = shift_from_reference(rows, r))
+      vs = fmt::format("{:+.3f} ± {:.3f} ({:+.1f} sigma)", d->diff, d->err, d->diff / d->err);
     os << fmt::format("| {} | {} | {:g} | {:g} | {:g} | {:g} | {} | {} | {:.3f} ± {:.3f} | {} |\n",
                       r.study, r.shape, r.box_w, r.grain_d, r.dispersity, r.W, L_cell(r.L), r.runs,
                       r.csd, r.csd_err, vs);

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -464,6 +465,39 @@ std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scen
   for (auto &f : gnuplot_figure(stem + "_vs_L", c.str(), "900,600", opt))
     files.push_back(f);
   return files;
+}
+
+std::vector<std::string> plot_beyond(const std::vector<BeyondRow> &rows, const std::string &stem,
+                                     const PlotOptions &opt) {
+  std::map<std::string, std::vector<const BeyondRow *>> sets; // "shape, study (sizes), W"
+  std::vector<std::string> order;
+  for (const auto &r : rows) {
+    if (std::isnan(r.L)) continue;
+    const std::string key =
+        fmt::format("{}, {} (box_w {:g}, grain_d {:g}, dispersity {:g}), W {:g}", r.shape, r.study,
+                    r.box_w, r.grain_d, r.dispersity, r.W);
+    if (sets[key].empty()) order.push_back(key);
+    sets[key].push_back(&r);
+  }
+  if (sets.empty()) return {};
+  std::sort(order.begin(), order.end());
+  const std::string dat = stem + ".dat";
+  std::ostringstream b;
+  b << "set grid\nset key outside below\nset xlabel 'L (d)'\nset ylabel 'C_{SD}'\nplot ";
+  {
+    auto o = open_out(join(opt.outdir, dat));
+    o << "# L C_SD C_SD_err, one block per shape and scene size\n";
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      o << "# " << order[i] << "\n";
+      for (const BeyondRow *r : sets[order[i]])
+        o << std::setprecision(10) << r->L << " " << r->csd << " " << r->csd_err << "\n";
+      o << "\n\n";
+      b << (i ? ", " : "") << "'" << dat << "' index " << i << " u 1:2:3 w yerrorlines "
+        << distinct_colour(i) << " pt " << 1 + i % 14 << " t '"
+        << std::regex_replace(order[i], std::regex("_"), "\\_") << "'"; // not a subscript
+    }
+  }
+  return gnuplot_figure(stem, b.str(), "900,650", opt);
 }
 
 } // namespace csd

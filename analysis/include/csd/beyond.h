@@ -8,6 +8,7 @@
 #include "csd/run.h"
 
 #include <cmath>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -39,8 +40,17 @@ std::vector<BeyondRow> beyond_table(const std::vector<RunRow> &runs, double g = 
 // for the fit over all L).
 void write_beyond_csv(std::ostream &os, const std::vector<BeyondRow> &rows);
 
-// A Markdown table of the rows, with each non-reference row's difference from the reference
-// row of the same shape, W and L in standard deviations (empty without one).
+// A study row's C_SD minus the paper's scene's at the same shape, W and L, and its error. For
+// the fit over all L (L NaN) the inverse-variance mean of the differences at each L, so that
+// the two sides weigh the L alike (the reference may have more runs at some L). nullopt for a
+// reference row or without a reference at any of its L.
+struct Shift {
+  double diff = 0, err = 0; // dimensionless
+};
+std::optional<Shift> shift_from_reference(const std::vector<BeyondRow> &rows, const BeyondRow &r);
+
+// A Markdown table of the rows, with each non-reference row's shift_from_reference and its
+// size in standard deviations (empty without one).
 void write_beyond_markdown(std::ostream &os, const std::vector<BeyondRow> &rows);
 
 } // namespace csd

@@ -5,6 +5,7 @@
 
 #include "csd/avalanche.h"
 #include "csd/beverloo.h"
+#include "csd/beyond.h"
 #include "csd/convergence.h"
 #include "csd/csdfit.h"
 #include "csd/csdmodel.h"
@@ -78,5 +79,10 @@ std::vector<std::string> plot_error_vs_core(const std::vector<Curve> &soft,
 // and <s> against L for each shape and W with the no-obstacle value as a line (stem_vs_L).
 std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scenes,
                                          const std::string &stem, const PlotOptions &opt);
+
+// The studies beyond the paper's scene: C_SD against L with its error, one set of points per
+// shape and scene size (beyond_table's rows at one L), the reference's beside the others'.
+std::vector<std::string> plot_beyond(const std::vector<BeyondRow> &rows, const std::string &stem,
+                                     const PlotOptions &opt);
 
 } // namespace csd

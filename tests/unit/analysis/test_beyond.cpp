@@ -100,6 +100,11 @@ TEST(Beyond, TableOfExactRuns) {
   EXPECT_NE(md.str().find("| dispersity | circle | 34 | 1 | 0.2 | 6 | 7.9 | 2 | 0.350 ± "),
             std::string::npos)
       << md.str();
-  EXPECT_NE(md.str().find("+0.050 ("), std::string::npos) << md.str();
+  EXPECT_NE(md.str().find("+0.050 ± "), std::string::npos) << md.str();
+  // the fit over all L compares L by L: the reference's extra L (9.5) weighs nothing
+  const auto all = csd::shift_from_reference(rows, rows[3]);
+  ASSERT_TRUE(all.has_value());
+  EXPECT_NEAR(all->diff, 0.05, 1e-12);
+  EXPECT_FALSE(csd::shift_from_reference(rows, rows[0]).has_value());
   expect_error<csd::AnalysisError>([] { csd::beyond_table({}); }, {"No run enters a C_SD fit"});
 }
