@@ -21,8 +21,9 @@ namespace csdcli {
 
 namespace {
 
-// The studies' run tables (collect.sh --variant NAME), those present are read.
-const char *kStudyTables[] = {"runs-dispersity.csv", "runs-width.csv", "runs-grainsize.csv"};
+// The studies' run tables (collect.sh --variant NAME: dispersity, sizes for box_w and grain_d),
+// those present are read.
+const char *kStudyTables[] = {"runs-dispersity.csv", "runs-sizes.csv"};
 
 /* ---------------------------------------------------------------------- */
 // A committed CSV as a Markdown table of the given columns, in that order.
@@ -128,6 +129,11 @@ csd::Renderers beyond_report(const ReportPaths &p) {
            [rows](const std::string &arg) {
              const auto &r = row_of(*rows, arg);
              return fmt::format("{:.3f} ± {:.3f} ({} runs)", r.csd, r.csd_err, r.runs);
+           }},
+          {"WBAND",
+           [rows](const std::string &arg) {
+             const auto &r = row_of(*rows, arg);
+             return fmt::format("{:.1f} ± {:.1f}", r.csd * r.box_w, r.csd_err * r.box_w);
            }},
           {"SHIFT",
            [rows](const std::string &arg) {
