@@ -30,8 +30,11 @@ ctest --test-dir "$build-lammps2025" --output-on-failure -j "$jobs" -L lammps
 if [[ ${1:-} != --no-sanitize ]]; then
   # MPI and LAMMPS (not instrumented) keep memory to the end on purpose: leaks are not errors here
   export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  bash "$top/scripts/build.sh" "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DSILO_SANITIZE=ON \
-    -DSILO_BUILD_BENCHMARKS=OFF -DSILO_PLUGIN_LMP=
+  # -O1, as ASan's documentation advises: at -O0 the scenes' 2d pair kernel made the in.silo
+  # tests 6-9x slower than the release build's (test_scene_shapes reached its 900 s timeout)
+  bash "$top/scripts/build.sh" "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DSILO_SANITIZE=ON -DSILO_BUILD_BENCHMARKS=OFF \
+    -DSILO_PLUGIN_LMP=
   # the Slurm cluster test checks daemons and scripts, no C++ of ours: once, in the first pass
   ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE slurm
 fi
