@@ -6,13 +6,15 @@
 add_library(silo_styles OBJECT fix_obstacle.cpp obstacle_parts.cpp fix_outflow.cpp
                                fix_freeze_silo.cpp fix_stability.cpp silo_compat.cpp
                                compute_obstacle_profile.cpp compute_silo_exit.cpp
-                               pair_gran_hertz_history_2d.cpp siloplugin.cpp)
+                               pair_gran_hertz_history_2d.cpp fix_nve_sphere_2d.cpp
+                               fix_wall_gran_2d.cpp siloplugin.cpp)
 target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_lammps_headers(silo_styles)
-# the 2d pair style derives from the GRANULAR package's gran/hertz/history; its square roots are of
-# non-negative numbers, so no errno check (the results are the same)
+# the 2d pair style derives from the GRANULAR package's gran/hertz/history; its and the 2d wall's
+# square roots are of non-negative numbers, so no errno check (the results are the same)
 target_include_directories(silo_styles SYSTEM PUBLIC ${LAMMPS_SOURCE_DIR}/GRANULAR)
-set_source_files_properties(pair_gran_hertz_history_2d.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+set_source_files_properties(pair_gran_hertz_history_2d.cpp fix_wall_gran_2d.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(silo_styles PUBLIC silo_core)
 silo_warnings(silo_styles)
 

@@ -3,7 +3,8 @@
 
    At init, reads the normal contact laws of the granular pair style (per
    type pair for pair granular) and of every fix wall/gran (silo_compat:
-   public interfaces only, as far as the LAMMPS version allows), computes
+   public interfaces only, as far as the LAMMPS version allows) and
+   wall/gran/2d (its extract()), computes
    the contact duration and restitution of each kind of contact
    (grain-grain, grain-frozen grain, grain-wall) with the same formulas as
    `csd stability`, prints them, warns when the time step exceeds
@@ -13,6 +14,7 @@
 ------------------------------------------------------------------------- */
 
 #include "fix_stability.h"
+#include "fix_wall_gran_2d.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -198,12 +200,22 @@ void FixStability::init() {
     kinds.push_back({"grain-frozen grain" + types, law, silo::Partner::FrozenGrain});
   }
   for (int i = 0; i < modify->nfix; i++) {
-    auto wall = dynamic_cast<FixWallGran *>(modify->fix[i]);
-    if (!wall) continue;
+    Fix *fix = modify->fix[i];
     SiloCompat::NormalContact law;
-    if (!SiloCompat::wall_contact(wall, laws.front(), law, why))
-      error->all(FLERR, "fix stability: cannot check fix {} ({}): {}", wall->id, wall->style, why);
-    kinds.push_back({fmt::format("grain-wall {}", wall->id), law, silo::Partner::Wall});
+    if (auto wall = dynamic_cast<FixWallGran *>(fix)) {
+      if (!SiloCompat::wall_contact(wall, laws.front(), law, why))
+        error->all(FLERR, "fix stability: cannot check fix {} ({}): {}", fix->id, fix->style, why);
+    } else if (dynamic_cast<FixWallGran2d *>(fix)) {
+      // the classic Hertz law of wall/gran hertz/history, its coefficients through extract()
+      int dim = 0;
+      law.normal = "hertz";
+      law.damping = "viscoelastic";
+      law.k = *static_cast<double *>(fix->extract("kn", dim));
+      law.damp = *static_cast<double *>(fix->extract("gamman", dim));
+    } else {
+      continue;
+    }
+    kinds.push_back({fmt::format("grain-wall {}", fix->id), law, silo::Partner::Wall});
   }
 
   tcontact = dt_max = dt_hard = 1e300;

@@ -13,11 +13,12 @@
    forces, with no square root unless the contact slides). Frozen-frozen
    pairs (both in the group of the first freeze-style fix) are skipped.
    The x and y components are computed together, as one 2-lane vector
-   (GCC/Clang vector extension; SSE2 on x86-64), lane by lane the same
-   operations in the same order as the scalar ones.
+   (silo_vec2.h), lane by lane the same operations in the same order as
+   the scalar ones.
 ------------------------------------------------------------------------- */
 
 #include "pair_gran_hertz_history_2d.h"
+#include "silo_vec2.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -28,35 +29,11 @@
 #include "update.h"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 using namespace LAMMPS_NS;
 
-namespace {
-// An in-plane vector (x, y) in one register: the N x 3 arrays hold x and y side by side, so one
-// load, one operation or one store does both components (SSE2 on any x86-64), each lane rounded
-// as the scalar operation would be. The kernel is limited by how many instructions of the
-// contacts in flight the processor holds while one contact waits for its square roots and
-// divisions; doing x and y at once halves most of them.
-typedef double vec2 __attribute__((vector_size(16)));
-
-inline vec2 load2(const double *p) {
-  vec2 a;
-  std::memcpy(&a, p, sizeof(a));
-  return a;
-}
-
-inline void store2(double *p, const vec2 a) {
-  std::memcpy(p, &a, sizeof(a));
-}
-
-// a_x b_x + a_y b_y, added in that order
-inline double dot(const vec2 a, const vec2 b) {
-  const vec2 ab = a * b;
-  return ab[0] + ab[1];
-}
-} // namespace
+using namespace LAMMPS_NS::silo2d;
 
 /* ---------------------------------------------------------------------- */
 // Everything (settings, history fix, restart) as the stock style.

@@ -14,9 +14,11 @@
 #include "compute_obstacle_profile.h"
 #include "compute_silo_exit.h"
 #include "fix_freeze_silo.h"
+#include "fix_nve_sphere_2d.h"
 #include "fix_obstacle.h"
 #include "fix_outflow.h"
 #include "fix_stability.h"
+#include "fix_wall_gran_2d.h"
 #include "pair_gran_hertz_history_2d.h"
 
 using namespace LAMMPS_NS;
@@ -46,6 +48,10 @@ const Entry<Fix> FIXES[] = {
      &creator<Fix, FixObstacle>},
     {"outflow", "counts grains through an exit once each", &creator<Fix, FixOutflow>},
     {"stability", "time-step and blow-up guard of granular contacts", &creator<Fix, FixStability>},
+    {"nve/sphere/2d", "nve/sphere with an integration loop for dimension 2",
+     &creator<Fix, FixNVESphere2d>},
+    {"wall/gran/2d", "wall/gran hertz/history between planes, for dimension 2",
+     &creator<Fix, FixWallGran2d>},
     {"freeze/silo", "marks the frozen group for granular pair styles (internal)",
      &creator<Fix, FixFreezeSilo>},
 };

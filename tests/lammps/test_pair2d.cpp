@@ -1,8 +1,9 @@
 // pair_style gran/hertz/history/2d against LAMMPS's gran/hertz/history: forces and torques on
 // every atom of a dense, sheared packing with contact history, a 100-step trajectory, a restart;
-// the errors of a 3d box and of out-of-plane motion; and inputs/in.silo spreading its grains
-// over two ranks. (Free fall, resting grain, collisions, MPI and restart of the flowing scene
-// are the other tests' own, run with both styles.)
+// fix nve/sphere/2d against nve/sphere and fix wall/gran/2d against wall/gran: trajectories; the
+// errors of a 3d box, of out-of-plane motion and of what the 2d wall does not support; and
+// inputs/in.silo spreading its grains over two ranks. (Free fall, resting grain, collisions, MPI
+// and restart of the flowing scene are the other tests' own, run with both styles.)
 #include "silo_test.h"
 
 #include "atom.h"
@@ -30,25 +31,33 @@ std::string pair_lines(const std::string &pair, const std::string &args) {
   return "pair_style " + pair + " " + args + "\npair_coeff * *\n";
 }
 
-// The moving grains' fixes and the time step (a restart keeps neither).
-std::string dynamics() {
-  return "fix nve flow nve/sphere\n"
-         "fix grav flow gravity 1.0 vector 0 -1 0\n"
-         "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 20\n"
-         "timestep 1e-4\n";
+// The moving grains' fixes and the time step (a restart keeps neither): the integrator (nve) and
+// the side walls (wall: style and ID) as the stock styles or the plugin's 2d ones.
+struct Dynamics {
+  std::string nve = "nve/sphere";
+  std::string wall = "wall/gran", wall_id = "walls";
+};
+const Dynamics STOCK_DYNAMICS{};
+const Dynamics DYNAMICS_2D{"nve/sphere/2d", "wall/gran/2d"};
+
+std::string dynamics(const Dynamics &d = STOCK_DYNAMICS) {
+  return "fix nve flow " + d.nve + "\nfix grav flow gravity 1.0 vector 0 -1 0\nfix " + d.wall_id +
+         " flow " + d.wall + " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 20\ntimestep 1e-4\n";
 }
 
 // What a restart does not keep, after read_restart: silo_pair()'s neighbour settings, this
 // run's pair arguments (same style: the history stays), the floor (adopted) and the dynamics.
-std::string after_restart(const std::string &pair, const std::string &args) {
+std::string after_restart(const std::string &pair, const std::string &args,
+                          const Dynamics &d = STOCK_DYNAMICS) {
   return silo_pair(pair) + pair_lines(pair, args) + "fix floor floor obstacle floor 0 0 type 2\n" +
-         dynamics();
+         dynamics(d);
 }
 
 // A dense packing of polydisperse grains (d = 0.95-1, from a lattice of spacing 1 settled for 3
 // time units under gravity) on a frozen floor between walls, then sheared (vx from -0.5 at the
 // bottom to +0.5 at the top) and spun at random; pair_args follow the style's name.
-std::string sheared_packing(const std::string &pair, const std::string &pair_args) {
+std::string sheared_packing(const std::string &pair, const std::string &pair_args,
+                            const Dynamics &d = STOCK_DYNAMICS) {
   return silo_header(20.0, -2.0, 30.0, pair) + pair_lines(pair, pair_args) +
          "group floor empty\nfix floor floor obstacle floor 0 0 type 2\n"
          "lattice hex 1.1547005383792517\n"
@@ -57,7 +66,7 @@ std::string sheared_packing(const std::string &pair, const std::string &pair_arg
          "group flow subtract all silo_frozen\n"
          "variable d atom 0.95+0.05*random(0,1,4711)\n"
          "set group flow diameter v_d\n" +
-         dynamics() +
+         dynamics(d) +
          "run 30000\n"
          "variable w atom random(-2,2,815)\n"
          "set group flow omega 0 0 v_w\n"
@@ -178,17 +187,94 @@ TEST(Pair2d, RestartContinuesTheUninterruptedRun) {
   const std::string restart = write_temp("half.restart", "");
   Lammps whole;
   number_pairs_from_zero();
-  whole.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
+  whole.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0], DYNAMICS_2D));
   whole.cmd("run 1000\nwrite_restart " + restart + "\nrun 500");
   Lammps cont;
   number_pairs_from_zero();
   cont.cmd("read_restart " + restart);
-  cont.cmd(after_restart(PAIR_2D, PAIR_ARGS[0]));
+  cont.cmd(after_restart(PAIR_2D, PAIR_ARGS[0], DYNAMICS_2D));
   ASSERT_NE(dynamic_cast<LAMMPS_NS::PairGranHertzHistory2d *>(cont.lmp->force->pair), nullptr);
   cont.cmd("run 500");
   const State a = state(whole.lmp), b = state(cont.lmp);
   for (int k = 0; k <= 7; ++k)
     EXPECT_EQ(max_rel_diff(a, b, k), 0.0) << "component " << k;
+}
+
+// fix nve/sphere/2d does the stock operations on x, y and the z spin: the same trajectory to the
+// bit, for spheres and (keyword disc) discs, with the 2d pair as in inputs/in.silo.
+TEST(Nve2d, TrajectoryIsTheStockIntegratorsToTheBit) {
+  const std::string restart = write_temp("nve.restart", "");
+  {
+    Lammps build;
+    number_pairs_from_zero();
+    build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
+    build.cmd("run 200\nwrite_restart " + restart);
+  }
+  for (const std::string keyword : {"", " disc"}) {
+    Lammps stock, two_d;
+    for (auto *l : {&stock, &two_d}) {
+      number_pairs_from_zero();
+      l->cmd("read_restart " + restart);
+      Dynamics d;
+      d.nve = (l == &stock ? "nve/sphere" : "nve/sphere/2d") + keyword;
+      l->cmd(after_restart(PAIR_2D, PAIR_ARGS[0], d));
+      l->cmd("run 300");
+    }
+    const State a = state(stock.lmp), b = state(two_d.lmp);
+    for (int k = 0; k <= 7; ++k)
+      EXPECT_EQ(max_rel_diff(a, b, k), 0.0) << "component " << k << keyword;
+    EXPECT_GT(a.max_abs(4), 0.1) << "the grains do not spin: the test would not test rotation";
+  }
+}
+
+// fix wall/gran/2d does LAMMPS 29 Sep 2021's wall/gran operations in the plane: forces, torques and
+// a trajectory to the bit, with and without limit_damping. The granular-model classes of later
+// versions (8 Feb 2023 on) compute the same law in another order: there, the pair style's
+// tolerances. Both walls start with no history (a fix of a new ID).
+#if LAMMPS_VERSION_NUMBER >= 20230208
+constexpr double WALL_FORCE_TOL = 1e-12, WALL_TRAJECTORY_TOL = 1e-9;
+#else
+constexpr double WALL_FORCE_TOL = 0.0, WALL_TRAJECTORY_TOL = 0.0;
+#endif
+
+TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
+  const std::string restart = write_temp("wall.restart", "");
+  {
+    Lammps build;
+    number_pairs_from_zero();
+    build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
+    build.cmd("run 200\nwrite_restart " + restart);
+  }
+  for (const std::string keyword : {"", " limit_damping"}) {
+    Lammps stock, two_d;
+    for (auto *l : {&stock, &two_d}) {
+      number_pairs_from_zero();
+      l->cmd("read_restart " + restart);
+      Dynamics d;
+      d.wall = (l == &stock ? "wall/gran" : "wall/gran/2d");
+      d.wall_id = "walls2";
+      l->cmd(after_restart(PAIR_2D, PAIR_ARGS[0], d));
+      // limit_damping goes after the coefficients, as in the stock syntax
+      if (!keyword.empty())
+        l->cmd("unfix walls2\nfix walls2 flow " + d.wall +
+               " hertz/history 2e5 NULL 158 NULL 0.5 1" + keyword + " xplane 0 20");
+    }
+    // the grains at the walls (x within a radius of 0 or 20): 7 in this packing
+    int touching = 0;
+    const auto *atom = stock.lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      touching += atom->type[i] == 1 &&
+                  (atom->x[i][0] < atom->radius[i] || atom->x[i][0] > 20.0 - atom->radius[i]);
+    EXPECT_GE(touching, 5) << "too few grains at the walls: the test would not test them";
+    for (const auto &[run, tol] :
+         {std::pair{"run 0", WALL_FORCE_TOL}, std::pair{"run 300", WALL_TRAJECTORY_TOL}}) {
+      stock.cmd(run);
+      two_d.cmd(run);
+      const State a = state(stock.lmp), b = state(two_d.lmp);
+      for (int k = 0; k <= 7; ++k)
+        EXPECT_LE(max_rel_diff(a, b, k), tol) << run << ", component " << k << keyword;
+    }
+  }
 }
 
 TEST(Pair2d, ThreeDimensionalBoxAndOutOfPlaneMotionAreRefused) {
@@ -201,6 +287,29 @@ TEST(Pair2d, ThreeDimensionalBoxAndOutOfPlaneMotionAreRefused) {
       {silo_header(34.0, -20.0, 40.0, PAIR_2D) +
            "create_atoms 1 single 5 5 0\nset atom 1 omega 0.1 0 0\nrun 0\n",
        "ERROR: Pair style gran/hertz/history/2d: an atom has a non-zero z, vz, omegax or omegay"},
+      {"units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
+       "create_box 1 box\ncreate_atoms 1 single 5 5 5\nfix nve all nve/sphere/2d\nrun 0\n",
+       "ERROR: Fix nve/sphere/2d needs a 2d box (dimension 2, this box is 3d); use fix nve/sphere "
+       "in 3d"},
+      {silo_header(34.0, -20.0, 40.0, STOCK_PAIR) +
+           "create_atoms 1 single 5 5 0\nset atom 1 vz 0.1\nfix nve all nve/sphere/2d\nrun 0\n",
+       "ERROR: Fix nve/sphere/2d: an atom of its group has a non-zero z, vz, omegax or omegay"},
+      {"units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
+       "create_box 1 box\ncreate_atoms 1 single 5 5 5\n"
+       "fix w all wall/gran/2d hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 10\nrun 0\n",
+       "ERROR: fix wall/gran/2d needs a 2d box (dimension 2, this box is 3d); use fix wall/gran in "
+       "3d"},
+      {silo_header() + "fix w all wall/gran/2d hooke 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n",
+       "ERROR: fix wall/gran/2d: contact model hooke is not supported (only hertz/history); use "
+       "fix wall/gran"},
+      {silo_header() + "fix w all wall/gran/2d hertz/history 2e5 NULL 158 NULL 0.5 1 zplane 0 1\n",
+       "ERROR: fix wall/gran/2d: wall style zplane is not supported (xplane or yplane); use fix "
+       "wall/gran"},
+      {silo_header() + "fix w all wall/gran/2d hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34 "
+                       "wiggle x 1 1\n",
+       "ERROR: fix wall/gran/2d: keyword wiggle is not supported; use fix wall/gran"},
+      {silo_header() + "fix w all wall/gran/2d hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 4 4\n",
+       "ERROR: fix wall/gran/2d: lo 4 is not below hi 4"},
   };
   for (const auto &[script, message] : bad) {
     const Result r = run_lmp_silo(script);
