@@ -17,13 +17,14 @@ set(SILO_THRESHOLDS_FILE ${PROJECT_SOURCE_DIR}/inputs/thresholds.tsv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_THRESHOLDS_FILE})
 file(READ ${SILO_THRESHOLDS_FILE} SILO_THRESHOLDS_TSV)
 configure_file(src/thresholds_data.cpp.in thresholds_data.cpp @ONLY)
-# The silo's width: in.silo's default box_w (the paper's scenes), read from the input itself.
+# The silo's width: in.silo's paper_box_w (the paper's scenes), read from the input itself.
 set(SILO_IN_SILO ${PROJECT_SOURCE_DIR}/inputs/in.silo)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_IN_SILO})
-file(STRINGS ${SILO_IN_SILO} SILO_BOX_W_LINE REGEX "^variable +box_w +index +[0-9.]+")
-string(REGEX REPLACE "^variable +box_w +index +([0-9.]+).*" "\\1" SILO_BOX_W "${SILO_BOX_W_LINE}")
+file(STRINGS ${SILO_IN_SILO} SILO_BOX_W_LINE REGEX "^variable +paper_box_w +equal +[0-9.]+")
+string(REGEX REPLACE "^variable +paper_box_w +equal +([0-9.]+).*" "\\1" SILO_BOX_W
+                     "${SILO_BOX_W_LINE}")
 if(NOT SILO_BOX_W MATCHES "^[0-9]+([.][0-9]+)?$")
-  message(FATAL_ERROR "inputs/in.silo has no line 'variable box_w index <width>' (found: "
+  message(FATAL_ERROR "inputs/in.silo has no line 'variable paper_box_w equal <width>' (found: "
                       "'${SILO_BOX_W_LINE}'); csd takes the silo's width from it.")
 endif()
 

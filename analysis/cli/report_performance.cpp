@@ -147,6 +147,9 @@ std::map<std::string, std::string> numbers(const Results &r, const std::string &
   const double np1 = r.num("np1_us_per_step"), comm = r.num("np2_comm_min_us_per_step");
   n["NP1_US"] = fixed(np1, 1);
   n["NP2_US"] = fixed(r.num("np2_us_per_step"), 1);
+  n["NP2_DEFAULT_US"] = fixed(r.num("np2_default_us_per_step"), 1);
+  n["COMM_MIN_DEFAULT_US"] = fixed(r.num("np2_default_comm_min_us_per_step"), 1);
+  n["MPI_NP2_DEFAULT"] = fixed(r.num("mpi_np2_speedup_default_mca"), 2);
   n["COMM_MIN_US"] = fixed(comm, 1);
   n["MSG8_US"] = fixed(r.num(r.at("mpi_message_us"), "8_bytes"), 2);
   n["MSG4K_US"] = fixed(r.num(r.at("mpi_message_us"), "4096_bytes"), 2);
@@ -184,7 +187,7 @@ std::map<std::string, std::string> numbers(const Results &r, const std::string &
 std::string results_table(const Results &r, const std::map<std::string, std::string> &n) {
   const json &first = r.triples().at(0);
   return joined(
-      {"| | plugin, 2d pair (C) | plugin, stock pair (A) | stock (B) |", "|---|---|---|---|",
+      {"| | plugin, 2d kernels (C) | plugin, stock styles (A) | stock (B) |", "|---|---|---|---|",
        fmt::format("| wall time per simulated time unit (s), each triple | {} | {} | {} |",
                    series(r, "plugin_wall_per_time_unit"),
                    series(r, "plugin_stock_pair_wall_per_time_unit"),
@@ -224,7 +227,7 @@ std::string ratios_table(const std::map<std::string, std::string> &n) {
                    n.at("SPEEDUP_VS_STOCK"), goal("speedup_vs_stock"), n.at("GOAL_SPEEDUP")),
        fmt::format("| the same in loop instructions (callgrind) | {} | |",
                    n.at("SPEEDUP_VS_STOCK_INSTRUCTIONS")),
-       fmt::format("| whole scene, stock pair (A) / 2d pair (C), wall | {} | |",
+       fmt::format("| whole scene, stock styles (A) / 2d kernels (C), wall | {} | |",
                    n.at("SPEEDUP_VS_STOCK_PAIR")),
        fmt::format("| `pair_speedup`: Pair time per step, A / C | {} | >= {} ({}) |",
                    n.at("PAIR_SPEEDUP"), goal("pair_speedup"), n.at("GOAL_PAIR")),
@@ -233,10 +236,21 @@ std::string ratios_table(const std::map<std::string, std::string> &n) {
        fmt::format("| `mpi_np2_speedup`: scene C, 1 -> 2 MPI ranks | {} | >= {} on an idle machine "
                    "({}) |",
                    n.at("MPI_NP2_SPEEDUP"), goal("mpi_np2_speedup"), n.at("GOAL_MPI")),
+       fmt::format("| the same with Open MPI's default shared-memory settings | {} | |",
+                   n.at("MPI_NP2_DEFAULT")),
        fmt::format("| two scenes as two partitions, throughput against one scene on one rank | {} "
                    "| |",
                    n.at("PARTITIONS"))},
       "\n");
+}
+
+// The largest shares of scene C's perf profile: function, % of the samples.
+std::string profile_table(const Results &r) {
+  std::vector<std::string> rows{"| function | share of the samples (%) |", "|---|---|"};
+  for (const json &e : r.at("plugin_profile"))
+    rows.push_back(fmt::format("| `{}` | {} |", e.at("symbol").get<std::string>(),
+                               fixed(r.num(e, "percent"), 1)));
+  return joined(rows, "\n");
 }
 
 } // namespace
@@ -250,6 +264,7 @@ csd::Renderers performance_report(const ReportPaths &p) {
     out[name] = [value = value](const std::string &) { return value; };
   out["RESULTS"] = [table = results_table(r, n)](const std::string &) { return table; };
   out["RATIOS"] = [table = ratios_table(n)](const std::string &) { return table; };
+  out["PROFILE"] = [table = profile_table(r)](const std::string &) { return table; };
   return out;
 }
 

@@ -18,7 +18,7 @@ namespace csd {
 // taken for "none" (no obstacle): csd fit, beverloo and plot leave such runs out.
 constexpr const char *kUnknownShape = "unknown";
 
-// The silo's width, d: inputs/in.silo's default box_w (34 d, the paper's 210 mm with
+// The silo's width, d: inputs/in.silo's paper_box_w (34 d, the paper's 210 mm with
 // d = 6.35 mm; CMake reads it from the input into SILO_BOX_W), the width W_flow over which the
 // grains flow above the exit.
 constexpr double kSiloWidth = SILO_BOX_W;
