@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 using namespace silotest;
 using LAMMPS_NS::LAMMPS;
@@ -229,12 +230,16 @@ TEST(Nve2d, TrajectoryIsTheStockIntegratorsToTheBit) {
 
 // fix wall/gran/2d does LAMMPS 29 Sep 2021's wall/gran operations in the plane: forces, torques and
 // a trajectory to the bit, with and without limit_damping. The granular-model classes of later
-// versions (8 Feb 2023 on) compute the same law in another order: there, the pair style's
-// tolerances. Both walls start with no history (a fix of a new ID).
+// versions (8 Feb 2023 on) compute the same law in another order, and rescale a sliding contact's
+// history without the contact radius's factor (the 2d wall keeps 2021's rescaling, which is the
+// pair style's): there, the pair style's tolerances, and the trajectory with walls that do not
+// slide (mu 1e4). Both walls start with no history (a fix of a new ID).
 #if LAMMPS_VERSION_NUMBER >= 20230208
 constexpr double WALL_FORCE_TOL = 1e-12, WALL_TRAJECTORY_TOL = 1e-9;
+constexpr const char *WALL_TRAJECTORY_MU = "1e4";
 #else
 constexpr double WALL_FORCE_TOL = 0.0, WALL_TRAJECTORY_TOL = 0.0;
+constexpr const char *WALL_TRAJECTORY_MU = "0.5";
 #endif
 
 TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
@@ -254,11 +259,12 @@ TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
       d.wall = (l == &stock ? "wall/gran" : "wall/gran/2d");
       d.wall_id = "walls2";
       l->cmd(after_restart(PAIR_2D, PAIR_ARGS[0], d));
-      // limit_damping goes after the coefficients, as in the stock syntax
-      if (!keyword.empty())
-        l->cmd("unfix walls2\nfix walls2 flow " + d.wall +
-               " hertz/history 2e5 NULL 158 NULL 0.5 1" + keyword + " xplane 0 20");
     }
+    // the walls' line, limit_damping after the coefficients as in the stock syntax
+    const auto walls = [&](Lammps &l, const std::string &style, const std::string &mu) {
+      l.cmd("unfix walls2\nfix walls2 flow " + style + " hertz/history 2e5 NULL 158 NULL " + mu +
+            " 1" + keyword + " xplane 0 20");
+    };
     // the grains at the walls (x within a radius of 0 or 20): 7 in this packing
     int touching = 0;
     const auto *atom = stock.lmp->atom;
@@ -266,8 +272,11 @@ TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
       touching += atom->type[i] == 1 &&
                   (atom->x[i][0] < atom->radius[i] || atom->x[i][0] > 20.0 - atom->radius[i]);
     EXPECT_GE(touching, 5) << "too few grains at the walls: the test would not test them";
-    for (const auto &[run, tol] :
-         {std::pair{"run 0", WALL_FORCE_TOL}, std::pair{"run 300", WALL_TRAJECTORY_TOL}}) {
+    for (const auto &[run, mu, tol] :
+         {std::tuple{"run 0", "0.5", WALL_FORCE_TOL},
+          std::tuple{"run 300", WALL_TRAJECTORY_MU, WALL_TRAJECTORY_TOL}}) {
+      walls(stock, "wall/gran", mu);
+      walls(two_d, "wall/gran/2d", mu);
       stock.cmd(run);
       two_d.cmd(run);
       const State a = state(stock.lmp), b = state(two_d.lmp);

@@ -266,7 +266,7 @@ TEST(Contacts, ClassicPairAndWallCoefficientsAreReadInEveryVersion) {
       "pair_style gran/hertz/history 2e5 NULL 158 NULL 0.5 1\npair_coeff * *\n"
       "fix hertzwall all wall/gran hertz/history 3e5 NULL 120 NULL 0.5 1 xplane 0 10\n"
       "fix hookewall all wall/gran hooke 1e5 NULL 50 NULL 0.5 0 yplane 0 10\n"
-      "fix wall2d all wall/gran/2d hertz/history 4e5 NULL 130 NULL 0.5 1 xplane 0 10");
+      "fix planewall all wall/gran/2d hertz/history 4e5 NULL 130 NULL 0.5 1 xplane 0 10");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(has(r, "grain-grain        Hertz kn = 200000 gamma_n = 158: t_c")) << r.output;
   EXPECT_TRUE(has(r, "grain-frozen grain Hertz kn = 200000 gamma_n = 158: t_c")) << r.output;
@@ -274,7 +274,7 @@ TEST(Contacts, ClassicPairAndWallCoefficientsAreReadInEveryVersion) {
   // a history-free hooke wall is recognised as Hooke even where the wall's model is hidden
   EXPECT_TRUE(has(r, "grain-wall hookewall Hooke kn = 100000 gamma_n = 50: t_c")) << r.output;
   // the plugin's 2d wall, read through its extract()
-  EXPECT_TRUE(has(r, "grain-wall wall2d Hertz kn = 400000 gamma_n = 130: t_c")) << r.output;
+  EXPECT_TRUE(has(r, "grain-wall planewall Hertz kn = 400000 gamma_n = 130: t_c")) << r.output;
 }
 
 TEST(Contacts, PairGranularHertzMaterialGivesFourThirdsOfTheEffectiveModulus) {

@@ -111,15 +111,19 @@ TEST(Thresholds, InSilosGeneratedBlocksAreCurrent) {
 }
 
 // csd's silo width is in.silo's default box_w (CMake reads it from the input).
-TEST(Thresholds, SiloWidthIsInSilosDefaultBoxW) {
+// csd's silo width is in.silo's paper_box_w, and in.silo's default box_w is that variable.
+TEST(Thresholds, SiloWidthIsInSilosPaperBoxW) {
   std::istringstream in(slurp(std::string(CSD_SOURCE_DIR) + "/inputs/in.silo"));
-  std::string line, var, name, style;
+  std::string line, var, name, style, value;
   double width = 0;
+  std::string box_w_default;
   while (std::getline(in, line)) {
     std::istringstream l(line);
-    if (l >> var >> name >> style >> width && var == "variable" && name == "box_w") break;
-    width = 0;
+    if (!(l >> var >> name >> style >> value) || var != "variable") continue;
+    if (name == "paper_box_w" && style == "equal") width = std::stod(value);
+    if (name == "box_w" && style == "index") box_w_default = value;
   }
   EXPECT_EQ(width, 34) << "the paper's silo";
   EXPECT_EQ(csd::kSiloWidth, width);
+  EXPECT_EQ(box_w_default, "${paper_box_w}");
 }
