@@ -84,6 +84,14 @@ std::string style_name(const std::string &pair) {
   return name;
 }
 
+std::string nve_style(const std::string &pair) {
+  return pair == PAIR_2D ? "nve/sphere/2d" : "nve/sphere";
+}
+
+std::string wall_style(const std::string &pair) {
+  return pair == PAIR_2D ? "wall/gran/2d" : "wall/gran";
+}
+
 std::string silo_header(double xhi, double ylo, double yhi, const std::string &pair) {
   char box[200];
   std::snprintf(box, sizeof(box), "region box block 0 %g %g %g -0.5 0.5\n", xhi, ylo, yhi);

@@ -44,6 +44,10 @@ std::string silo_header(double xhi = 34.0, double ylo = -20.0, double yhi = 40.0
 std::string silo_pair(const std::string &pair = STOCK_PAIR);
 // A test name part for a pair style ("gran_hertz_history_2d").
 std::string style_name(const std::string &pair);
+// The moving grains' integrator and Hertz side walls that go with a pair style, as inputs/in.silo
+// runs them: the plugin's 2d styles with the 2d pair, LAMMPS's own with the stock pair.
+std::string nve_style(const std::string &pair);
+std::string wall_style(const std::string &pair);
 // A test suite run once per pair style of PAIR_STYLES (GetParam() is the style); instantiate
 // with SILO_FOR_EACH_PAIR(Suite).
 class PairStyleTest : public ::testing::TestWithParam<const char *> {};

@@ -1,7 +1,8 @@
 // One flowing silo on 1, 2, 3 and 4 MPI ranks with the processor grid cut both ways (columns,
-// rows, 2 x 2): fix outflow's count (exact), fix obstacle's force and contacts, and compute
-// obstacle/profile's and compute silo/exit's bins agree with the one-rank run. lmp_silo runs as
-// mpirun child processes (--oversubscribe: more ranks than cores).
+// rows, 2 x 2), with LAMMPS's pair, integrator and walls and with the plugin's 2d ones: fix
+// outflow's count (exact), fix obstacle's force and contacts, and compute obstacle/profile's and
+// compute silo/exit's bins agree with the one-rank run. lmp_silo runs as mpirun child processes
+// (--oversubscribe: more ranks than cores).
 #include "silo_test.h"
 
 #include <gtest/gtest.h>
@@ -18,8 +19,8 @@ namespace {
 // are deleted 1 d under the exit, those above load it, all within 1500 steps. Three fix ave/time
 // files in dir: series (step, count, mass, deleted, counted not deleted, Fx, Fy, torque,
 // contacts, obstacle grains), the obstacle's load profile and the exit's profile.
-std::string scene(const std::string &grid, const std::string &dir) {
-  return "processors " + grid + "\n" + silo_header() +
+std::string scene(const std::string &grid, const std::string &dir, const std::string &pair) {
+  return "processors " + grid + "\n" + silo_header(34.0, -20.0, 40.0, pair) +
          "group floor empty\ngroup obs empty\n"
          "fix floor floor obstacle floor 0 6 type 2\n"
          "fix obs obs obstacle circle 17 6 8 type 2\n"
@@ -29,9 +30,13 @@ std::string scene(const std::string &grid, const std::string &dir) {
          "create_atoms 1 region below\ncreate_atoms 1 region above\n"
          "group flow subtract all silo_frozen\n"
          "velocity flow set 0 -4 0\n"
-         "fix nve flow nve/sphere\n"
+         "fix nve flow " +
+         nve_style(pair) +
+         "\n"
          "fix grav flow gravity 1.0 vector 0 -1 0\n"
-         "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
+         "fix walls flow " +
+         wall_style(pair) +
+         " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
          "fix 2d all enforce2d\n"
          "fix out flow outflow 0 delete 1\n"
          "timestep 2e-4\n"
@@ -73,10 +78,10 @@ struct Output {
 const Output OUTPUTS[] = {
     {"series.txt", 10, {1, 3, 4, 8, 9}}, {"prof.txt", 10, {8, 9}}, {"exit.txt", 5, {4}}};
 
-std::string run_on(int nprocs, const std::string &grid) {
+std::string run_on(int nprocs, const std::string &grid, const std::string &pair) {
   const std::string keep = write_temp("keep", "");
   const std::string dir = keep.substr(0, keep.rfind('/'));
-  const Result r = run_lmp_silo(scene(grid, dir), nprocs);
+  const Result r = run_lmp_silo(scene(grid, dir, pair), nprocs);
   EXPECT_EQ(r.status, 0) << grid << ":\n" << r.output;
   std::istringstream g(grid);
   int px, py, pz;
@@ -88,10 +93,12 @@ std::string run_on(int nprocs, const std::string &grid) {
   return dir;
 }
 
+class Mpi : public PairStyleTest {};
+
 } // namespace
 
-TEST(Mpi, OneToFourRanksInBothDirectionsGiveTheOneRankResults) {
-  const std::string ref = run_on(1, "1 1 1");
+TEST_P(Mpi, OneToFourRanksInBothDirectionsGiveTheOneRankResults) {
+  const std::string ref = run_on(1, "1 1 1", GetParam());
   for (const Output &o : OUTPUTS) {
     const auto a = rows(ref + "/" + o.file, o.ncols);
     ASSERT_GE(a.size(), 4u) << o.file;
@@ -109,7 +116,7 @@ TEST(Mpi, OneToFourRanksInBothDirectionsGiveTheOneRankResults) {
                                                 {3, "1 3 1"}, {4, "4 1 1"}, {4, "1 4 1"},
                                                 {4, "2 2 1"}};
   for (const auto &[n, grid] : GRIDS) {
-    const std::string dir = run_on(n, grid);
+    const std::string dir = run_on(n, grid, GetParam());
     for (const Output &o : OUTPUTS) {
       const auto a = rows(ref + "/" + o.file, o.ncols), b = rows(dir + "/" + o.file, o.ncols);
       ASSERT_EQ(a.size(), b.size()) << grid << " " << o.file;
@@ -129,3 +136,5 @@ TEST(Mpi, OneToFourRanksInBothDirectionsGiveTheOneRankResults) {
     }
   }
 }
+
+SILO_FOR_EACH_PAIR(Mpi);

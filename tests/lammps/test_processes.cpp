@@ -80,19 +80,24 @@ const BadInput BAD[] = {
 };
 
 // A deterministic flowing scene: grains below a bar drain through the exit at once, grains
-// above it load it at once, so counts and loads are non-zero within the first time unit.
+// above it load it at once, so counts and loads are non-zero within the first time unit; the
+// integrator and walls those of the pair style (motion).
 const char *OBSTACLES = "fix floor floor obstacle floor 0 10 type 2\n"
                         "fix obs obs obstacle bar 17 12 10 type 2\n";
-const char *MOTION =
-    "fix nve flow nve/sphere\n"
-    "fix grav flow gravity 1.0 vector 0 -1 0\n"
-    "fix walls flow wall/gran hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
-    "fix 2d all enforce2d\n"
-    "fix out flow outflow 0 delete 2\n"
-    "timestep 2e-4\n"
-    "thermo_style custom step f_out[1] f_out[2] f_obs[1] f_obs[2] f_obs[3] f_obs[4]\n"
-    "thermo_modify format float %.15g\n"
-    "thermo 1000\n";
+std::string motion(const std::string &pair) {
+  return "fix nve flow " + nve_style(pair) +
+         "\n"
+         "fix grav flow gravity 1.0 vector 0 -1 0\n"
+         "fix walls flow " +
+         wall_style(pair) +
+         " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
+         "fix 2d all enforce2d\n"
+         "fix out flow outflow 0 delete 2\n"
+         "timestep 2e-4\n"
+         "thermo_style custom step f_out[1] f_out[2] f_obs[1] f_obs[2] f_obs[3] f_obs[4]\n"
+         "thermo_modify format float %.15g\n"
+         "thermo 1000\n";
+}
 
 std::string flowing_scene(const std::string &tail, const std::string &pair = STOCK_PAIR) {
   return silo_header(34.0, -20.0, 40.0, pair) + "group floor empty\ngroup obs empty\n" + OBSTACLES +
@@ -102,7 +107,7 @@ std::string flowing_scene(const std::string &tail, const std::string &pair = STO
          "create_atoms 1 region below\n"
          "create_atoms 1 region above\n"
          "group flow subtract all silo_frozen\n" +
-         MOTION + tail;
+         motion(pair) + tail;
 }
 
 // Thermo rows (step, values...) from a LAMMPS screen output.
@@ -128,7 +133,6 @@ std::vector<std::vector<double>> thermo_rows(const std::string &out) {
   return rows;
 }
 
-class Mpi : public PairStyleTest {};
 class Restart : public PairStyleTest {};
 
 } // namespace
@@ -157,7 +161,7 @@ TEST_P(Restart, CountAndForceSeriesContinueAcrossReadRestart) {
   ASSERT_EQ(whole.status, 0) << whole.output;
   // the continuation: same styles re-issued after read_restart, as a user would
   const std::string cont = "read_restart " + d + "/half.restart\n" + silo_pair(GetParam()) +
-                           OBSTACLES + MOTION + "run 5000\n";
+                           OBSTACLES + motion(GetParam()) + "run 5000\n";
   const Result rest = run_lmp_silo(cont);
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_NE(rest.output.find("group obs already holds 19 grains; building none"),
