@@ -92,6 +92,12 @@ std::string wall_style(const std::string &pair) {
   return pair == PAIR_2D ? "wall/gran/2d" : "wall/gran";
 }
 
+std::string silo_motion(const std::string &pair) {
+  return "fix nve flow " + nve_style(pair) +
+         "\nfix grav flow gravity 1.0 vector 0 -1 0\nfix walls flow " + wall_style(pair) +
+         " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\nfix 2d all enforce2d\n";
+}
+
 std::string silo_header(double xhi, double ylo, double yhi, const std::string &pair) {
   char box[200];
   std::snprintf(box, sizeof(box), "region box block 0 %g %g %g -0.5 0.5\n", xhi, ylo, yhi);

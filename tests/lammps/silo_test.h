@@ -48,6 +48,9 @@ std::string style_name(const std::string &pair);
 // runs them: the plugin's 2d styles with the 2d pair, LAMMPS's own with the stock pair.
 std::string nve_style(const std::string &pair);
 std::string wall_style(const std::string &pair);
+// The moving grains' fixes of a 34 d silo (group flow) with those styles: integrator, gravity,
+// side walls, enforce2d.
+std::string silo_motion(const std::string &pair);
 // A test suite run once per pair style of PAIR_STYLES (GetParam() is the style); instantiate
 // with SILO_FOR_EACH_PAIR(Suite).
 class PairStyleTest : public ::testing::TestWithParam<const char *> {};

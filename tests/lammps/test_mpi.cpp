@@ -29,15 +29,8 @@ std::string scene(const std::string &grid, const std::string &dir, const std::st
          "region above block 1 33 14.6 26 -0.5 0.5 units box\n"
          "create_atoms 1 region below\ncreate_atoms 1 region above\n"
          "group flow subtract all silo_frozen\n"
-         "velocity flow set 0 -4 0\n"
-         "fix nve flow " +
-         nve_style(pair) +
-         "\n"
-         "fix grav flow gravity 1.0 vector 0 -1 0\n"
-         "fix walls flow " +
-         wall_style(pair) +
-         " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
-         "fix 2d all enforce2d\n"
+         "velocity flow set 0 -4 0\n" +
+         silo_motion(pair) +
          "fix out flow outflow 0 delete 1\n"
          "timestep 2e-4\n"
          "compute prof all obstacle/profile obs 8\n"

@@ -85,13 +85,7 @@ const BadInput BAD[] = {
 const char *OBSTACLES = "fix floor floor obstacle floor 0 10 type 2\n"
                         "fix obs obs obstacle bar 17 12 10 type 2\n";
 std::string motion(const std::string &pair) {
-  return "fix nve flow " + nve_style(pair) +
-         "\n"
-         "fix grav flow gravity 1.0 vector 0 -1 0\n"
-         "fix walls flow " +
-         wall_style(pair) +
-         " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n"
-         "fix 2d all enforce2d\n"
+  return silo_motion(pair) +
          "fix out flow outflow 0 delete 2\n"
          "timestep 2e-4\n"
          "thermo_style custom step f_out[1] f_out[2] f_obs[1] f_obs[2] f_obs[3] f_obs[4]\n"
