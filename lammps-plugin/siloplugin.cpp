@@ -14,6 +14,7 @@
 #include "compute_obstacle_profile.h"
 #include "compute_silo_exit.h"
 #include "fix_freeze_silo.h"
+#include "fix_gravity_2d.h"
 #include "fix_nve_sphere_2d.h"
 #include "fix_obstacle.h"
 #include "fix_outflow.h"
@@ -48,6 +49,7 @@ const Entry<Fix> FIXES[] = {
      &creator<Fix, FixObstacle>},
     {"outflow", "counts grains through an exit once each", &creator<Fix, FixOutflow>},
     {"stability", "time-step and blow-up guard of granular contacts", &creator<Fix, FixStability>},
+    {"gravity/2d", "gravity with a force loop for dimension 2", &creator<Fix, FixGravity2d>},
     {"nve/sphere/2d", "nve/sphere with an integration loop for dimension 2",
      &creator<Fix, FixNVESphere2d>},
     {"wall/gran/2d", "wall/gran hertz/history between planes, for dimension 2",

@@ -84,6 +84,10 @@ std::string style_name(const std::string &pair) {
   return name;
 }
 
+std::string gravity_style(const std::string &pair) {
+  return pair == PAIR_2D ? "gravity/2d" : "gravity";
+}
+
 std::string nve_style(const std::string &pair) {
   return pair == PAIR_2D ? "nve/sphere/2d" : "nve/sphere";
 }
@@ -93,8 +97,8 @@ std::string wall_style(const std::string &pair) {
 }
 
 std::string silo_motion(const std::string &pair) {
-  return "fix nve flow " + nve_style(pair) +
-         "\nfix grav flow gravity 1.0 vector 0 -1 0\nfix walls flow " + wall_style(pair) +
+  return "fix nve flow " + nve_style(pair) + "\nfix grav flow " + gravity_style(pair) +
+         " 1.0 vector 0 -1 0\nfix walls flow " + wall_style(pair) +
          " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 34\nfix 2d all enforce2d\n";
 }
 

@@ -44,8 +44,10 @@ std::string silo_header(double xhi = 34.0, double ylo = -20.0, double yhi = 40.0
 std::string silo_pair(const std::string &pair = STOCK_PAIR);
 // A test name part for a pair style ("gran_hertz_history_2d").
 std::string style_name(const std::string &pair);
-// The moving grains' integrator and Hertz side walls that go with a pair style, as inputs/in.silo
-// runs them: the plugin's 2d styles with the 2d pair, LAMMPS's own with the stock pair.
+// The moving grains' gravity, integrator and Hertz side walls that go with a pair style, as
+// inputs/in.silo runs them: the plugin's 2d styles with the 2d pair, LAMMPS's own with the stock
+// pair.
+std::string gravity_style(const std::string &pair);
 std::string nve_style(const std::string &pair);
 std::string wall_style(const std::string &pair);
 // The moving grains' fixes of a 34 d silo (group flow) with those styles: integrator, gravity,

@@ -1,6 +1,6 @@
 // pair_style gran/hertz/history/2d against LAMMPS's gran/hertz/history: forces and torques on
 // every atom of a dense, sheared packing with contact history, a 100-step trajectory, a restart;
-// fix nve/sphere/2d against nve/sphere and fix wall/gran/2d against wall/gran: trajectories; the
+// fix nve/sphere/2d, wall/gran/2d and gravity/2d against the stock fixes: trajectories; the
 // errors of a 3d box, of out-of-plane motion and of what the 2d wall does not support; and
 // inputs/in.silo spreading its grains over two ranks. (Free fall, resting grain, collisions, MPI
 // and restart of the flowing scene are the other tests' own, run with both styles.)
@@ -37,13 +37,15 @@ std::string pair_lines(const std::string &pair, const std::string &args) {
 struct Dynamics {
   std::string nve = "nve/sphere";
   std::string wall = "wall/gran", wall_id = "walls";
+  std::string gravity = "gravity";
 };
 const Dynamics STOCK_DYNAMICS{};
-const Dynamics DYNAMICS_2D{"nve/sphere/2d", "wall/gran/2d"};
+const Dynamics DYNAMICS_2D{"nve/sphere/2d", "wall/gran/2d", "walls", "gravity/2d"};
 
 std::string dynamics(const Dynamics &d = STOCK_DYNAMICS) {
-  return "fix nve flow " + d.nve + "\nfix grav flow gravity 1.0 vector 0 -1 0\nfix " + d.wall_id +
-         " flow " + d.wall + " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 20\ntimestep 1e-4\n";
+  return "fix nve flow " + d.nve + "\nfix grav flow " + d.gravity + " 1.0 vector 0 -1 0\nfix " +
+         d.wall_id + " flow " + d.wall +
+         " hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 20\ntimestep 1e-4\n";
 }
 
 // What a restart does not keep, after read_restart: silo_pair()'s neighbour settings, this
@@ -286,6 +288,37 @@ TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
   }
 }
 
+// fix gravity/2d adds the stock forces, and its potential energy (summed when read) is the stock
+// one: the trajectory and the energy at every output to the bit.
+TEST(Gravity2d, TrajectoryAndEnergyAreTheStockFixesToTheBit) {
+  const std::string restart = write_temp("gravity.restart", "");
+  {
+    Lammps build;
+    number_pairs_from_zero();
+    build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
+    build.cmd("run 200\nwrite_restart " + restart);
+  }
+  Lammps stock, two_d;
+  std::vector<double> energy[2];
+  for (auto *l : {&stock, &two_d}) {
+    number_pairs_from_zero();
+    l->cmd("read_restart " + restart);
+    Dynamics d = DYNAMICS_2D;
+    d.gravity = l == &stock ? "gravity" : "gravity/2d";
+    l->cmd(after_restart(PAIR_2D, PAIR_ARGS[0], d));
+    for (int k = 0; k < 3; ++k) {
+      l->cmd("run 100");
+      energy[l == &two_d].push_back(l->variable("f_grav"));
+    }
+  }
+  const State a = state(stock.lmp), b = state(two_d.lmp);
+  for (int k = 0; k <= 7; ++k)
+    EXPECT_EQ(max_rel_diff(a, b, k), 0.0) << "component " << k;
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(energy[0][k], energy[1][k]) << "output " << k;
+  EXPECT_GT(std::fabs(energy[0][0]), 100.0) << "no potential energy: the test would not test it";
+}
+
 TEST(Pair2d, ThreeDimensionalBoxAndOutOfPlaneMotionAreRefused) {
   const std::pair<std::string, std::string> bad[] = {
       {"units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
@@ -308,6 +341,10 @@ TEST(Pair2d, ThreeDimensionalBoxAndOutOfPlaneMotionAreRefused) {
        "fix w all wall/gran/2d hertz/history 2e5 NULL 158 NULL 0.5 1 xplane 0 10\nrun 0\n",
        "ERROR: fix wall/gran/2d needs a 2d box (dimension 2, this box is 3d); use fix wall/gran in "
        "3d"},
+      {"units lj\natom_style sphere\nboundary f f f\nregion box block 0 10 0 10 0 10\n"
+       "create_box 1 box\ncreate_atoms 1 single 5 5 5\nfix g all gravity/2d 1.0 vector 0 -1 0\n"
+       "run 0\n",
+       "ERROR: Fix gravity/2d needs a 2d box (dimension 2, this box is 3d); use fix gravity in 3d"},
       {silo_header() + "fix w all wall/gran/2d hooke 2e5 NULL 158 NULL 0.5 1 xplane 0 34\n",
        "ERROR: fix wall/gran/2d: contact model hooke is not supported (only hertz/history); use "
        "fix wall/gran"},

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Silo benchmark (issues 7, 13): the paper's scene (circle, W = 6 d, L = 6.3 d, 1900 grains,
 # kn = 2e8) run for a fixed number of discharge steps from one settled restart file, as the
-# plugin scene with LAMMPS's pair, integrator and wall styles (A, lmp_silo), the plugin scene
-# with the plugin's 2d ones (C, what inputs/in.silo runs) and a stock-LAMMPS scene (B, Debian's
+# plugin scene with LAMMPS's pair, gravity, integrator and wall styles (A, lmp_silo), the plugin
+# scene with the plugin's 2d ones (C, what inputs/in.silo runs) and a stock-LAMMPS scene (B, Debian's
 # lmp), alternating A C B A C B; then scene C on 1 and 2 MPI ranks (with the shared-memory
 # settings of inputs/openmpi-shm.env, and without) and two scenes as two partitions, a perf profile
 # of C for the plugin fixes' share, and callgrind instruction counts of A, C and B. Records the
@@ -22,6 +22,7 @@ lmp_silo=$build/lammps-plugin/lmp_silo
 pair2d=gran/hertz/history/2d
 nve2d=nve/sphere/2d
 wall2d=wall/gran/2d
+grav2d=gravity/2d
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "bench: uptime at the start: $(uptime)" >&2
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_plm_rsh_agent=/bin/false
@@ -46,36 +47,37 @@ dt=$(awk '/^variable rs_dt equal/ {print $4}' "$restart.vars")
 nout=$(awk '/^variable rs_nout equal/ {print $4}' "$restart.vars")
 echo "bench: $restart, dt = $dt, $steps steps per run, $reps A/C/B triples; machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores" >&2
 
-run() {    # run NAME BINARY INPUT PAIR_STYLE NVE_STYLE WALL_STYLE [launcher...]
-  local name=$1 bin=$2 in=$3 pair=$4 nve=$5 wall=$6
-  shift 6
+run() {    # run NAME BINARY INPUT PAIR_STYLE NVE_STYLE WALL_STYLE GRAVITY_STYLE [launcher...]
+  local name=$1 bin=$2 in=$3 pair=$4 nve=$5 wall=$6 grav=$7
+  shift 7
   (cd "$here" && "$@" "$bin" -in "$in" -var restart "$restart" -var kn 2e8 -var dt "$dt" \
-    -var steps "$steps" -var nout "$nout" -var pair "$pair" -var nve "$nve" -var wall "$wall" -var out "$work/$name" \
+    -var steps "$steps" -var nout "$nout" -var pair "$pair" -var nve "$nve" -var wall "$wall" -var grav "$grav" -var out "$work/$name" \
     -log "$work/$name.log" -screen none -nocite)
 }
 
 logs=()
 for r in $(seq 1 "$reps"); do
-  run "A$r" "$lmp_silo" in.plugin gran/hertz/history nve/sphere wall/gran
-  run "C$r" "$lmp_silo" in.plugin $pair2d $nve2d $wall2d
-  run "B$r" lmp in.stock gran/hertz/history nve/sphere wall/gran
+  run "A$r" "$lmp_silo" in.plugin gran/hertz/history nve/sphere wall/gran gravity
+  run "C$r" "$lmp_silo" in.plugin $pair2d $nve2d $wall2d $grav2d
+  run "B$r" lmp in.stock gran/hertz/history nve/sphere wall/gran gravity
   logs+=("$work/A$r.log" "$work/C$r.log" "$work/B$r.log")
   echo "bench: triple $r done" >&2
 done
-run np1 "$lmp_silo" in.plugin $pair2d $nve2d $wall2d
-run np2 "$lmp_silo" in.plugin $pair2d $nve2d $wall2d mpirun --oversubscribe -np 2
+run np1 "$lmp_silo" in.plugin $pair2d $nve2d $wall2d $grav2d
+run np2 "$lmp_silo" in.plugin $pair2d $nve2d $wall2d $grav2d mpirun --oversubscribe -np 2
 # the same with Open MPI's defaults, for the settings' effect
-run np2default "$lmp_silo" in.plugin $pair2d $nve2d $wall2d env "${mca_unset[@]}" mpirun --oversubscribe -np 2
+run np2default "$lmp_silo" in.plugin $pair2d $nve2d $wall2d $grav2d env "${mca_unset[@]}" mpirun --oversubscribe -np 2
 # two partitions: each its own copy of the scene (the same restart), its own log
 (cd "$here" && mpirun --oversubscribe -np 2 "$lmp_silo" -partition 2x1 -in in.plugin \
   -var restart "$restart" -var kn 2e8 -var dt "$dt" -var steps "$steps" -var nout "$nout" \
-  -var pair $pair2d -var nve $nve2d -var wall $wall2d -var out "$work/part" -log "$work/part.log" -plog "$work/part.plog" \
+  -var pair $pair2d -var nve $nve2d -var wall $wall2d -var grav $grav2d -var out "$work/part" -log "$work/part.log" -plog "$work/part.plog" \
   -pscreen none -screen none -nocite)
 
 # the plugin fixes' share of the loop: perf samples (cpu-clock) in their code
 perf record -q -e cpu-clock:u -F 499 -o "$work/perf.data" -- \
   bash -c "cd '$here' && '$lmp_silo' -in in.plugin -var restart '$restart' -var kn 2e8 \
-    -var dt '$dt' -var steps '$steps' -var nout '$nout' -var pair $pair2d -var nve $nve2d -var wall $wall2d -var out '$work/perf' \
+    -var dt '$dt' -var steps '$steps' -var nout '$nout' -var pair $pair2d -var nve $nve2d -var wall $wall2d -var grav $grav2d \
+    -var out '$work/perf' \
     -log '$work/perf.log' -screen none -nocite" 2>/dev/null
 perf report -q -i "$work/perf.data" --stdio --sort symbol 2>/dev/null > "$work/perf.txt"
 # share of the user-space samples (the loop dominates a long run; start-up is a few %)
@@ -88,13 +90,13 @@ head -n 12 "$work/perf.txt" >&2
 # idle machine, so the ratios do not depend on what else runs here
 cg_steps=${CG_STEPS:-2000}
 for scene in A C B; do
-  bin=$lmp_silo in=in.plugin pair=gran/hertz/history nve=nve/sphere wall=wall/gran
-  [[ $scene == C ]] && pair=$pair2d nve=$nve2d wall=$wall2d
+  bin=$lmp_silo in=in.plugin pair=gran/hertz/history nve=nve/sphere wall=wall/gran grav=gravity
+  [[ $scene == C ]] && pair=$pair2d nve=$nve2d wall=$wall2d grav=$grav2d
   [[ $scene == B ]] && bin=lmp in=in.stock
   (cd "$here" && valgrind -q --tool=callgrind --toggle-collect='LAMMPS_NS::Verlet::run(int)' \
     --callgrind-out-file="$work/cg.$scene" "$bin" -in "$in" -var restart "$restart" \
     -var kn 2e8 -var dt "$dt" -var steps "$cg_steps" -var nout "$nout" -var pair "$pair" \
-    -var nve "$nve" -var wall "$wall" -var out "$work/cg$scene" -log none -screen none -nocite)
+    -var nve "$nve" -var wall "$wall" -var grav "$grav" -var out "$work/cg$scene" -log none -screen none -nocite)
   callgrind_annotate --auto=no "$work/cg.$scene" 2>/dev/null > "$work/cg.$scene.txt"
 done
 ir() { awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}' "$1"; }
