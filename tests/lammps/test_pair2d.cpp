@@ -133,6 +133,17 @@ void continue_from(Lammps &l, const std::string &restart, const std::string &pai
             as_2d);
 }
 
+// A restart file of the sheared packing after 200 steps with the 2d pair (history on its contacts),
+// from which two continuations start alike.
+std::string sheared_restart(const std::string &name) {
+  const std::string restart = write_temp(name, "");
+  Lammps build;
+  number_pairs_from_zero();
+  build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
+  build.cmd("run 200\nwrite_restart " + restart);
+  return restart;
+}
+
 class Packing : public ::testing::TestWithParam<const char *> {};
 
 } // namespace
@@ -206,13 +217,7 @@ TEST(Pair2d, RestartContinuesTheUninterruptedRun) {
 // fix nve/sphere/2d does the stock operations on x, y and the z spin: the same trajectory to the
 // bit, for spheres and (keyword disc) discs, with the 2d pair as in inputs/in.silo.
 TEST(Nve2d, TrajectoryIsTheStockIntegratorsToTheBit) {
-  const std::string restart = write_temp("nve.restart", "");
-  {
-    Lammps build;
-    number_pairs_from_zero();
-    build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
-    build.cmd("run 200\nwrite_restart " + restart);
-  }
+  const std::string restart = sheared_restart("nve.restart");
   for (const std::string keyword : {"", " disc"}) {
     Lammps stock, two_d;
     for (auto *l : {&stock, &two_d}) {
@@ -245,13 +250,7 @@ constexpr const char *WALL_TRAJECTORY_MU = "0.5";
 #endif
 
 TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
-  const std::string restart = write_temp("wall.restart", "");
-  {
-    Lammps build;
-    number_pairs_from_zero();
-    build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
-    build.cmd("run 200\nwrite_restart " + restart);
-  }
+  const std::string restart = sheared_restart("wall.restart");
   for (const std::string keyword : {"", " limit_damping"}) {
     Lammps stock, two_d;
     for (auto *l : {&stock, &two_d}) {
@@ -291,13 +290,7 @@ TEST(Wall2d, ForcesAndTrajectoryAreTheStockWalls) {
 // fix gravity/2d adds the stock forces, and its potential energy (summed when read) is the stock
 // one: the trajectory and the energy at every output to the bit.
 TEST(Gravity2d, TrajectoryAndEnergyAreTheStockFixesToTheBit) {
-  const std::string restart = write_temp("gravity.restart", "");
-  {
-    Lammps build;
-    number_pairs_from_zero();
-    build.cmd(sheared_packing(PAIR_2D, PAIR_ARGS[0]));
-    build.cmd("run 200\nwrite_restart " + restart);
-  }
+  const std::string restart = sheared_restart("gravity.restart");
   Lammps stock, two_d;
   std::vector<double> energy[2];
   for (auto *l : {&stock, &two_d}) {
