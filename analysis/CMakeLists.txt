@@ -52,6 +52,7 @@ add_library(csd STATIC
   src/beverloo.cpp
   src/avalanche.cpp
   src/avalanche_table.cpp
+  src/packing.cpp
   src/replicas.cpp
   src/beyond.cpp
   src/budget.cpp
@@ -82,6 +83,7 @@ add_executable(csd_cli
   cli/profile.cpp
   cli/exit.cpp
   cli/avalanches.cpp
+  cli/packing.cpp
   cli/replicas.cpp
   cli/beyond.cpp
   cli/shapes.cpp

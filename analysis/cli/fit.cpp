@@ -2,6 +2,7 @@
 #include "fit.h"
 
 #include "csd/budget.h"
+#include "csd/packing.h"
 #include "csd/table.h"
 
 #include <fmt/ostream.h>
@@ -85,6 +86,12 @@ void fit_models(const std::vector<csd::RunRow> &rows, const std::vector<csd::Sha
   }
 }
 
+// The runs of opt, their errors widened by the packing table when one is given.
+std::vector<csd::RunRow> fit_rows(const FitOptions &opt) {
+  const auto rows = csd::read_all_runs(opt.runs.files);
+  return opt.packing.empty() ? rows : csd::with_packing(rows, csd::read_packing_csv(opt.packing));
+}
+
 void print_fits_text(std::ostream &os, const std::vector<csd::ShapeFit> &fits) {
   for (const auto &f : fits) {
     csd::write_left_out(os, f);
@@ -137,13 +144,17 @@ CLI::App *add_fit(CLI::App &app, FitOptions &opt) {
   auto *curve = c->add_option("--error-curve", b.curve,
                               "write the measured curve (C_SD error of k of the runs against "
                               "their core time, k = 2..n, 200 draws) to this CSV");
+  c->add_option("--packing", opt.packing,
+                "add the packing sds of this table (csd packing --format csv, "
+                "docs/results/packing.csv) to each run's Q and dF/dt errors, in quadrature")
+      ->check(CLI::ExistingFile);
   target->needs(walltimes);
   curve->needs(walltimes);
   return c;
 }
 
 json fit_json(const FitOptions &opt) {
-  const auto rows = csd::read_all_runs(opt.runs.files);
+  const auto rows = fit_rows(opt);
   const auto fits = csd::fit_by_shape(rows, opt.runs.g, opt.runs.sel);
   json j = csd::shapes_json(fits);
   fit_models(rows, fits, opt.runs.g, opt.model, &j, nullptr);
@@ -158,7 +169,7 @@ int cmd_fit(const FitOptions &opt) {
     os << fit_json(opt).dump(2) << "\n";
     return 0;
   }
-  const auto rows = csd::read_all_runs(opt.runs.files);
+  const auto rows = fit_rows(opt);
   const double gacc = opt.runs.g;
   const auto fits = csd::fit_by_shape(rows, gacc, opt.runs.sel);
   // the model and the budget are text only: the CSV and Markdown tables stay tables

@@ -28,6 +28,8 @@ struct FitOptions {
   std::string out; // "" = stdout
   csd::CsdModelOptions model;
   BudgetOptions budget;
+  std::string
+      packing; // csd packing --csv table whose packing sds widen the runs' errors; "" = none
 };
 
 // Registers `fit` on app, filling opt when parsed.

@@ -8,6 +8,7 @@
 #include "convergence.h"
 #include "exit.h"
 #include "fit.h"
+#include "packing.h"
 #include "plot.h"
 #include "profile.h"
 #include "replicas.h"
@@ -66,6 +67,7 @@ int main(int argc, char **argv) {
         add(app, csdcli::add_exit, csdcli::cmd_exit),
         add(app, csdcli::add_avalanches, csdcli::cmd_avalanches),
         add(app, csdcli::add_replicas, csdcli::cmd_replicas),
+        add(app, csdcli::add_packing, csdcli::cmd_packing),
         add(app, csdcli::add_beyond, csdcli::cmd_beyond),
         add(app, csdcli::add_causes, csdcli::cmd_causes),
         add(app, csdcli::add_shapes, csdcli::cmd_shapes),

@@ -6,6 +6,7 @@
 
 #include "csd/beverloo.h"
 #include "csd/errors.h"
+#include "csd/packing.h"
 #include "csd/plot.h"
 #include "csd/replicas.h"
 #include "csd/report_tables.h"
@@ -127,6 +128,26 @@ std::string replicas(const std::string &results, double g, const csd::FitSelecti
 }
 
 /* ---------------------------------------------------------------------- */
+// The packing sds from the replicas (results/runs-replicas.csv), also written into
+// results/packing.csv; none without replicas.
+csd::PackingTable packing(const std::string &results, const csd::FitSelection &sel) {
+  const std::string runs = results + "/runs-replicas.csv";
+  if (!committed(runs)) return {};
+  const auto table = csd::packing_table(csd::read_runs(runs), sel);
+  std::ofstream csv = open_for_writing(results + "/packing.csv");
+  csd::write_packing_csv(csv, table);
+  return table;
+}
+
+// The packing table as Markdown, or why there is none.
+std::string packing_markdown(const csd::PackingTable &pack) {
+  if (pack.empty()) return "(no runs-replicas.csv committed yet: the errors are the runs' own)";
+  std::ostringstream md;
+  csd::write_packing_markdown(md, pack);
+  return md.str();
+}
+
+/* ---------------------------------------------------------------------- */
 // The snapshots committed for the shapes (the no-obstacle scene too), one image link each.
 std::string snapshots(const std::string &results) {
   std::string out;
@@ -150,7 +171,13 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
   const double g = 1.0; // the runs are in reduced units
   const csd::FitSelection sel;
   const std::string runs_csv = p.results + "/runs.csv";
-  const auto runs = csd::read_runs(runs_csv);
+  // every run's errors with the packing term of its shape: each fit weighs runs of different
+  // packings (seeds or scenes), the variants' too
+  const csd::PackingTable pack = packing(p.results, sel);
+  auto read = [pack](const std::string &file) { // a copy: the renderers outlive this scope
+    return csd::with_packing(csd::read_runs(file), pack);
+  };
+  const auto runs = read(runs_csv);
   const auto fits = csd::fit_by_shape(runs, g, sel);
   std::ostringstream table;
   csd::write_shapes_markdown(table, fits);
@@ -180,7 +207,7 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
     csd::write_left_out(left_out, f);
   const std::string excluded = left_out.str().empty() ? "    (none)" : code_block(left_out.str());
 
-  auto variant = [results = p.results, runs, fits, g, sel](const std::string &name) {
+  auto variant = [results = p.results, runs, fits, g, sel, read](const std::string &name) {
     const auto v = std::find_if(variants().begin(), variants().end(),
                                 [&](const Variant &x) { return x.name == name; });
     if (v == variants().end() || v->labels.variant.empty())
@@ -188,20 +215,20 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
                             " (add it and its labels to variants() in report_reproduction.cpp).");
     const std::string file = results + "/runs-" + name + ".csv";
     if (!committed(file)) return "(no runs-" + name + ".csv committed yet)";
-    return csd::variant_tables(csd::read_runs(file), runs, fits, v->labels, g, sel);
+    return csd::variant_tables(read(file), runs, fits, v->labels, g, sel);
   };
   // the verdict table (results/causes.csv): the default runs, then every committed variant
   std::vector<csd::VariantRuns> cause_runs = {{"default", "", runs}};
   for (const auto &v : variants())
     if (committed(p.results + "/runs-" + v.name + ".csv"))
-      cause_runs.push_back(
-          {v.name, v.base, csd::read_runs(p.results + "/runs-" + v.name + ".csv")});
+      cause_runs.push_back({v.name, v.base, read(p.results + "/runs-" + v.name + ".csv")});
   const auto causes = csd::cause_rows(cause_runs, g, sel);
   {
     std::ofstream csv = open_for_writing(p.results + "/causes.csv");
     csd::write_causes_csv(csv, causes);
   }
   csd::Renderers r = csd::cause_renderers(causes);
+  r.merge(csd::csd_renderers(runs, g, sel));
   r.insert({{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
             {"CSD_TABLE", fixed(table.str())},
             {"CHECK", fixed(csd::fit_check_table(fits))},
@@ -213,6 +240,7 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
             {"VARIANT", variant},
             {"WIDTH", fixed(width)},
             {"REPLICAS", fixed(replicas(p.results, g, sel))},
+            {"PACKING", fixed(packing_markdown(pack))},
             {"PAIR2D_IDENTITY", fixed(pair2d_identity(p.results + "/pair2d-identity.csv"))},
             {"SNAPSHOTS", fixed(snapshots(p.results))},
             {"FIGS_VS_L", fixed(figure_links(vs_L, p.figs, "q_dfdt_vs_L"))},

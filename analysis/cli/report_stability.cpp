@@ -134,12 +134,14 @@ std::vector<csd::Curve> core_curves(const std::string &path, const std::string &
 }
 
 /* ---------------------------------------------------------------------- */
-// `csd fit RUNS --target-error 0.01 --walltimes SCENES --json --error-curve CURVE`, the JSON also
-// written to `out`.
+// `csd fit RUNS --target-error 0.01 --walltimes SCENES --json --error-curve CURVE [--packing
+// PACKING]`, the JSON also written to `out`.
 json budget_json(const std::string &runs, const std::string &scenes, const std::string &curve,
-                 const std::string &out) {
+                 const std::string &out, const std::string &packing = "") {
   FitOptions fo;
   fo.runs.files = {runs};
+  // results without replicas have no packing table: the runs' own errors then
+  if (!packing.empty() && std::filesystem::exists(packing)) fo.packing = packing;
   fo.budget.target = kTargetError;
   fo.budget.walltimes = {scenes};
   fo.budget.curve = curve;
@@ -176,8 +178,9 @@ csd::Renderers stability_report(const ReportPaths &p) {
   const std::string soft_curve = dir + "/error_vs_core.csv",
                     stiff_curve = dir + "/error_vs_core_kn2e8.csv";
   const std::vector<std::pair<std::string, json>> budgets = {
+      // the packing sds were measured on replicas of the soft grains (docs/results/packing.csv)
       {"kn = 2e5", budget_json(p.results + "/runs.csv", p.results + "/scenes.tsv", soft_curve,
-                               dir + "/budget.json")},
+                               dir + "/budget.json", p.results + "/packing.csv")},
       {"kn = 2e8", budget_json(p.results + "/runs-kn2e8.csv", p.results + "/scenes-kn2e8.tsv",
                                stiff_curve, dir + "/budget_kn2e8.json")}};
   csd::plot_error_vs_core(core_curves(soft_curve, "kn = 2e5"), core_curves(stiff_curve, "kn = 2e8"),

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <ostream>
@@ -61,8 +62,10 @@ RunCsd run_csd(const RunRow &r, double g) {
   return {c, c * std::hypot(rel_f, rel_q)};
 }
 
-std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
-                                     const FitSelection &sel, std::size_t min_runs) {
+/* ---------------------------------------------------------------------- */
+// The fit's runs grouped by (shape, W, L), in the order of their first run.
+std::vector<SceneRuns> scene_runs(const std::vector<RunRow> &runs, const FitSelection &sel,
+                                  std::size_t min_runs) {
   std::map<std::tuple<std::string, double, double>, std::vector<const RunRow *>> groups;
   std::vector<std::tuple<std::string, double, double>> order;
   for (const auto &r : runs) {
@@ -73,23 +76,100 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
     if (groups[key].empty()) order.push_back(key);
     groups[key].push_back(&r);
   }
-  std::vector<ReplicaSet> out;
+  std::vector<SceneRuns> out;
   for (const auto &key : order) {
-    const auto &rs = groups[key];
-    if (rs.size() < std::max<std::size_t>(min_runs, 2)) continue;
+    if (groups[key].size() < std::max<std::size_t>(min_runs, 2)) continue;
+    SceneRuns s;
+    std::tie(s.shape, s.W, s.L) = key;
+    s.runs = groups[key];
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+namespace {
+// One quantity of a scene's runs: Q (dfdt false) or dF/dt, with csd run's errors.
+ReplicaSample sample(const SceneRuns &s, bool dfdt) {
+  ReplicaSample x;
+  for (const RunRow *r : s.runs) {
+    x.values.push_back(dfdt ? r->dFdt : r->Q);
+    x.errors.push_back(dfdt ? r->dFdt_err : r->Q_err);
+  }
+  return x;
+}
+
+// The packing sd of Q and dF/dt over the scenes `use` selects; both 0 when it selects none.
+PackingScatter packing_of(const std::vector<SceneRuns> &scenes, const std::string &shape,
+                          const std::function<bool(std::size_t)> &use) {
+  std::vector<ReplicaSample> q, f;
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    if (use(k)) {
+      q.push_back(sample(scenes[k], false));
+      f.push_back(sample(scenes[k], true));
+    }
+  PackingScatter p;
+  p.shape = shape;
+  if (q.empty()) return p;
+  p.Q = fit_relative_scatter(q);
+  p.dFdt = fit_relative_scatter(f);
+  return p;
+}
+} // namespace
+
+/* ---------------------------------------------------------------------- */
+// Per shape, then over all scenes.
+PackingTable packing_table(const std::vector<RunRow> &runs, const FitSelection &sel,
+                           std::size_t min_runs) {
+  const auto scenes = scene_runs(runs, sel, min_runs);
+  if (scenes.empty())
+    throw std::invalid_argument(
+        fmt::format("No scene (shape, W, L) has {} or more runs that enter a C_SD fit, so no "
+                    "packing scatter can be measured; run replicas (inputs/sweep --replicas K).",
+                    std::max<std::size_t>(min_runs, 2)));
+  PackingTable out;
+  for (const auto &s : scenes) {
+    if (find_packing(out, s.shape)) continue;
+    out.push_back(
+        packing_of(scenes, s.shape, [&](std::size_t k) { return scenes[k].shape == s.shape; }));
+  }
+  out.push_back(packing_of(scenes, kAllShapes, [](std::size_t) { return true; }));
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// Each scene's spreads with csd run's errors and with the total errors, the packing sd taken
+// from the other scenes (of its shape when it has others).
+std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
+                                     const FitSelection &sel, std::size_t min_runs) {
+  const auto scenes = scene_runs(runs, sel, min_runs);
+  std::vector<ReplicaSet> out;
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const SceneRuns &sc = scenes[k];
     ReplicaSet set;
-    std::tie(set.shape, set.W, set.L) = key;
-    std::vector<double> q, qe, f, fe, c, ce, drift;
-    for (const RunRow *r : rs) {
+    set.shape = sc.shape, set.W = sc.W, set.L = sc.L;
+    const bool has_sibling = std::any_of(scenes.begin(), scenes.end(), [&](const SceneRuns &o) {
+      return &o != &sc && o.shape == sc.shape;
+    });
+    const PackingTable pack{packing_of(scenes, sc.shape, [&](std::size_t j) {
+      return j != k && (!has_sibling || scenes[j].shape == sc.shape);
+    })};
+    set.Q_pack = pack[0].Q.value;
+    set.dFdt_pack = pack[0].dFdt.value;
+    std::vector<double> q, qe, qe_run, f, fe, fe_run, c, ce, ce_run, drift;
+    for (const RunRow *r : sc.runs) {
       set.sources.push_back(r->source);
       set.reliable.push_back(r->reliable);
+      const RunRow total = with_packing(*r, pack);
       q.push_back(r->Q);
-      qe.push_back(r->Q_err);
+      qe_run.push_back(r->Q_err);
+      qe.push_back(total.Q_err);
       f.push_back(r->dFdt);
-      fe.push_back(r->dFdt_err);
-      const RunCsd rc = run_csd(*r, g);
+      fe_run.push_back(r->dFdt_err);
+      fe.push_back(total.dFdt_err);
+      const RunCsd rc = run_csd(*r, g), tc = run_csd(total, g);
       c.push_back(rc.csd);
-      ce.push_back(rc.err);
+      ce_run.push_back(rc.err);
+      ce.push_back(tc.err);
       drift.push_back(r->Q_drift);
     }
     if (std::all_of(drift.begin(), drift.end(), [](double d) { return std::isfinite(d); })) {
@@ -104,21 +184,26 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
     set.Q = spread(q, qe);
     set.dFdt = spread(f, fe);
     set.csd = spread(c, ce);
+    set.Q_run = spread(q, qe_run);
+    set.dFdt_run = spread(f, fe_run);
+    set.csd_run = spread(c, ce_run);
     out.push_back(std::move(set));
   }
   return out;
 }
 
-PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets) {
+PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets, bool within_run) {
   if (sets.empty()) throw std::invalid_argument("Pooled pulls need at least one replica set.");
   PooledPulls p;
   p.sets = sets.size();
   for (const auto &s : sets) {
     const double n = static_cast<double>(s.csd.n);
+    const Spread &q = within_run ? s.Q_run : s.Q, &f = within_run ? s.dFdt_run : s.dFdt,
+                 &c = within_run ? s.csd_run : s.csd;
     p.runs += s.csd.n;
-    p.Q += n * s.Q.pull_sd * s.Q.pull_sd;
-    p.dFdt += n * s.dFdt.pull_sd * s.dFdt.pull_sd;
-    p.csd += n * s.csd.pull_sd * s.csd.pull_sd;
+    p.Q += n * q.pull_sd * q.pull_sd;
+    p.dFdt += n * f.pull_sd * f.pull_sd;
+    p.csd += n * c.pull_sd * c.pull_sd;
   }
   const double n = static_cast<double>(p.runs);
   for (auto [v, e] : {std::pair{&p.Q, &p.Q_err}, {&p.dFdt, &p.dFdt_err}, {&p.csd, &p.csd_err}}) {
@@ -160,45 +245,56 @@ ReliabilityPulls pulls_by_reliability(const std::vector<ReplicaSet> &sets) {
 }
 
 /* ---------------------------------------------------------------------- */
-// One CSV row per replica set: C_SD, Q and dF/dt spreads.
+// One CSV row per replica set: C_SD, Q and dF/dt spreads with the total errors, the pulls with
+// csd run's errors, and the packing sds used.
 void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets) {
   os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
         "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
-        "dfdt_excess_sd,q_drift,q_drift_err\n";
+        "dfdt_excess_sd,q_drift,q_drift_err,pull_sd_run,q_pull_sd_run,dfdt_pull_sd_run,q_pack_rel,"
+        "dfdt_pack_rel\n";
   for (const auto &s : sets)
     os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
                       "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                      "{:.10g},{},{}\n",
+                      "{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.6g},{:.6g}\n",
                       s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
                       s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.mean, s.Q.sd,
                       s.Q.err_median, s.Q.pull_sd, s.Q.excess_sd, s.dFdt.mean, s.dFdt.sd,
                       s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd, cell(s.Q_drift),
-                      cell(s.Q_drift_err));
+                      cell(s.Q_drift_err), s.csd_run.pull_sd, s.Q_run.pull_sd, s.dFdt_run.pull_sd,
+                      s.Q_pack, s.dFdt_pack);
 }
 
 /* ---------------------------------------------------------------------- */
 // One Markdown row per replica set, then the pulls pooled over them.
 void write_replicas_markdown(std::ostream &os, const std::vector<ReplicaSet> &sets) {
-  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | spread beyond the "
-        "errors | Q pull sd | dF/dt pull sd | Q drift |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | pull sd, run errors "
+        "| Q pull sd | dF/dt pull sd | dF/dt pull sd, run errors | packing sd Q, dF/dt (%) | Q "
+        "drift |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &s : sets)
-    os << fmt::format("| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
-                      "{:.4f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} | {} |\n",
-                      s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
-                      s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.pull_sd,
-                      s.Q.pull_sd_err, s.dFdt.pull_sd, s.dFdt.pull_sd_err,
-                      std::isfinite(s.Q_drift)
-                          ? fmt::format("{:+.2f} +- {:.2f}", s.Q_drift, s.Q_drift_err)
-                          : "-");
-  const PooledPulls p = pooled_pulls(sets);
-  os << fmt::format("\nPooled over the {} scenes ({} runs): pull sd {:.2f} +- {:.2f} for C_SD, "
-                    "{:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the errors are "
-                    "right).\n",
-                    p.sets, p.runs, p.csd, p.csd_err, p.Q, p.Q_err, p.dFdt, p.dFdt_err);
+    os << fmt::format(
+        "| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
+        "{:.2f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} | {:.2f} | {:.1f}, {:.1f} | "
+        "{} |\n",
+        s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median, s.csd.pull_sd,
+        s.csd.pull_sd_err, s.csd_run.pull_sd, s.Q.pull_sd, s.Q.pull_sd_err, s.dFdt.pull_sd,
+        s.dFdt.pull_sd_err, s.dFdt_run.pull_sd, 100 * s.Q_pack, 100 * s.dFdt_pack,
+        std::isfinite(s.Q_drift) ? fmt::format("{:+.2f} +- {:.2f}", s.Q_drift, s.Q_drift_err)
+                                 : "-");
+  for (const bool run : {false, true}) {
+    const PooledPulls p = pooled_pulls(sets, run);
+    os << fmt::format("\nPooled over the {} scenes ({} runs), {}: pull sd {:.2f} +- {:.2f} for "
+                      "C_SD, {:.2f} +- {:.2f} for Q, {:.2f} +- {:.2f} for dF/dt (1 when the "
+                      "errors are right).\n",
+                      p.sets, p.runs,
+                      run ? "with the errors csd run quotes"
+                          : "with the total errors (the packing sd from the other scenes)",
+                      p.csd, p.csd_err, p.Q, p.Q_err, p.dFdt, p.dFdt_err);
+  }
   const ReliabilityPulls r = pulls_by_reliability(sets);
-  os << fmt::format("C_SD pull sd {:.2f} +- {:.2f} over the {} runs marked reliable = 0 (a window "
-                    "of fewer than {:g} correlation times), {:.2f} +- {:.2f} over the other {}.\n",
+  os << fmt::format("C_SD pull sd (total errors) {:.2f} +- {:.2f} over the {} runs marked "
+                    "reliable = 0 (a window of fewer than {:g} correlation times), {:.2f} +- "
+                    "{:.2f} over the other {}.\n",
                     r.unreliable, r.unreliable_err, r.unreliable_runs, kMinCorrelationTimes,
                     r.reliable, r.reliable_err, r.reliable_runs);
 }

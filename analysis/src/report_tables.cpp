@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 namespace csd {
@@ -62,6 +64,55 @@ std::tuple<std::string, double, double> scene(const RunRow &r) {
 }
 
 } // namespace
+
+/* ---------------------------------------------------------------------- */
+// The fits per width and over all, looked up by the placeholders' words.
+Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSelection &sel) {
+  using Fits = std::map<std::string, std::pair<double, double>>; // shape -> C_SD, error
+  auto fitted = [&](const std::vector<RunRow> &rs) {
+    Fits out;
+    for (const auto &f : fits_or_none(rs, g, sel))
+      if (!f.sources.empty()) out[f.shape] = {f.origin.slope, f.origin.slope_err};
+    return out;
+  };
+  std::map<std::string, Fits> by_width{{"all", fitted(runs)}};
+  for (double W : obstacle_widths(runs)) {
+    std::vector<RunRow> at;
+    std::copy_if(runs.begin(), runs.end(), std::back_inserter(at),
+                 [W](const RunRow &r) { return r.meta.W == W; });
+    by_width[fmt::format("{:g}", W)] = fitted(at);
+  }
+  auto lookup = [by_width](const std::string &what, const std::string &shape,
+                           const std::string &W) {
+    const auto w = by_width.find(W);
+    if (w == by_width.end())
+      throw InputError("@" + what + "@ names the width " + W +
+                       ", which the runs do not have (a width in d, or all).");
+    const auto f = w->second.find(shape);
+    if (f == w->second.end())
+      throw InputError("@" + what + "@: shape " + shape + " has no C_SD fit at W = " + W +
+                       " (no runs, or all left out).");
+    return f->second;
+  };
+  auto words = [](const std::string &arg, std::size_t n, const char *name) {
+    std::istringstream in(arg);
+    std::vector<std::string> w(std::istream_iterator<std::string>(in), {});
+    if (w.size() != n) throw InputError(fmt::format("@{} {}@ needs {} words.", name, arg, n));
+    return w;
+  };
+  return {{"CSD",
+           [=](const std::string &arg) {
+             const auto w = words(arg, 2, "CSD");
+             const auto [c, e] = lookup("CSD " + arg, w[0], w[1]);
+             return fmt::format("{:.3f} ± {:.3f}", c, e);
+           }},
+          {"CSD_SIGMA", [=](const std::string &arg) {
+             const auto w = words(arg, 4, "CSD_SIGMA");
+             const auto [a, ea] = lookup("CSD_SIGMA " + arg, w[0], w[1]);
+             const auto [b, eb] = lookup("CSD_SIGMA " + arg, w[2], w[3]);
+             return fmt::format("{:+.1f}", (a - b) / std::hypot(ea, eb));
+           }}};
+}
 
 /* ---------------------------------------------------------------------- */
 // The distinct W of the obstacle runs.

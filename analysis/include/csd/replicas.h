@@ -10,9 +10,15 @@
 // Scatter the errors do not hold is a spread of the replicas' true values (each packing has its
 // own), of variance tau^2: E[sd^2] = tau^2 + mean(s_i^2) for the plain mean, which gives the
 // moment estimate tau^2 = sd^2 - mean(s_i^2), 0 when negative.
+//
+// That spread is the packing's (csd/packing.h). Each set is judged twice: with the errors csd run
+// quotes (the run's own noise: Q_run, dFdt_run, csd_run) and with those errors widened by the
+// packing sd of the shape, estimated from the shape's other scenes only (leave one scene out),
+// so that the check of the total errors is not fitted to the set it checks.
 #pragma once
 
 #include "csd/csdfit.h"
+#include "csd/packing.h"
 #include "csd/run.h"
 
 #include <cmath>
@@ -49,18 +55,40 @@ struct ReplicaSet {
   double W = 0, L = 0;              // d
   std::vector<std::string> sources; // the replicas' runs
   std::vector<bool> reliable;       // each run's RunRow::reliable
-  Spread Q;                         // grains per time unit
-  Spread dFdt;                      // force per time unit (signed, as csd run gives it)
-  Spread csd;                       // dimensionless
+  // with the total errors (run noise and the packing sd of the shape's other scenes)
+  Spread Q;    // grains per time unit
+  Spread dFdt; // force per time unit (signed, as csd run gives it)
+  Spread csd;  // dimensionless
+  // with the errors csd run quotes (the run's own noise)
+  Spread Q_run, dFdt_run, csd_run;
+  // the relative packing sds of Q and dF/dt used for the totals (dimensionless), from the
+  // shape's other scenes, or from every other scene when the shape has no other
+  double Q_pack = 0, dFdt_pack = 0;
   // mean Q_drift of the replicas and its error (their sd / sqrt(n)), dimensionless; NaN when a
   // replica's is unknown (a table written before it). Far from 0, the discharge is not steady:
   // Q then depends on where the window ends, and its pull sd on the windows' spread.
   double Q_drift = std::nan(""), Q_drift_err = std::nan("");
 };
 
+// The runs of one scene.
+struct SceneRuns {
+  std::string shape;
+  double W = 0, L = 0; // d
+  std::vector<const RunRow *> runs;
+};
 // Groups the runs that enter a C_SD fit (a force, a known shape other than "none", and `sel`'s
 // minimum of grains in the window) by (shape, W, L) and returns the groups of at least
-// min_runs replicas, in the order of their first run.
+// min_runs (and 2) replicas, in the order of their first run.
+std::vector<SceneRuns> scene_runs(const std::vector<RunRow> &runs, const FitSelection &sel = {},
+                                  std::size_t min_runs = 3);
+
+// The packing sd of Q and dF/dt per shape from its scenes (scene_runs), in the order of the
+// shapes' first scene, and the kAllShapes row over every scene. Throws std::invalid_argument
+// when no scene has min_runs replicas.
+PackingTable packing_table(const std::vector<RunRow> &runs, const FitSelection &sel = {},
+                           std::size_t min_runs = 3);
+
+// The scenes of scene_runs with their spreads (see above).
 std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g = 1.0,
                                      const FitSelection &sel = {}, std::size_t min_runs = 3);
 
@@ -72,7 +100,8 @@ struct PooledPulls {
   double Q = 0, Q_err = 0, dFdt = 0, dFdt_err = 0, csd = 0, csd_err = 0; // dimensionless
 };
 // Throws std::invalid_argument for no sets.
-PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets);
+// within_run: of the errors csd run quotes (Q_run, ...) rather than of the total errors.
+PooledPulls pooled_pulls(const std::vector<ReplicaSet> &sets, bool within_run = false);
 
 // The C_SD pulls pooled separately over the replicas whose run is reliable and over those that
 // are not (a window of fewer than kMinCorrelationTimes correlation times, whose errors are

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "csd/csdfit.h"
+#include "csd/report.h"
 #include "csd/run.h"
 
 #include <string>
@@ -30,6 +31,13 @@ std::string csd_by_width_table(const std::vector<RunRow> &runs,
 // rows for the shapes of `shapes` (in that order) with runs at that W.
 std::string run_csd_tables(const std::vector<RunRow> &runs, const std::vector<std::string> &shapes,
                            double g, const FitSelection &sel);
+
+// A report's placeholders for values of the fits over the runs: @CSD SHAPE W@, the C_SD of the
+// shape's runs at exit width W (d) or over "all" widths ("0.436 ± 0.015"), and @CSD_SIGMA A WA
+// B WB@, the distance of shape A's C_SD at width WA from shape B's at WB in combined errors
+// ("+5.6").
+// The renderers throw InputError, naming the placeholder, for a shape or width without a fit.
+Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSelection &sel);
 
 // Per fitted shape: its runs, the runs left out, chi2/ndof, and the free-intercept slope and
 // intercept ("-" with fewer than 3 runs).

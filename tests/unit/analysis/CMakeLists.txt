@@ -14,6 +14,7 @@ add_executable(csd_tests
   test_avalanche.cpp
   test_bad_inputs.cpp
   test_replicas.cpp
+  test_packing.cpp
   test_budget.cpp
   test_csdmodel.cpp
   test_coverage.cpp

@@ -1,7 +1,9 @@
 // The csd binary as a user runs it: JSON on stdout, messages on stderr, exit status.
+#include "csd/packing.h"
 #include "csd/table.h"
 #include "helpers.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -366,6 +368,31 @@ TEST(Cli, UnwritableOutputIsOneError) {
         << r.out;
   }
   EXPECT_EQ(run_csd("replicas " + runs.path()).status, 0); // the table itself is fine
+}
+
+// csd packing writes the table csd fit --packing reads: three replicas of a circle whose dF/dt
+// spread (sd 0.2 of 1.6, 12 %) is four times their errors (0.05) get a packing sd near that,
+// and the fit's statistical C_SD error grows by it (without the packing it is the error bars').
+TEST(Cli, PackingTableWidensTheFit) {
+  std::string csv = "source,shape,W,L,seed,tmin,tmax,Q,Q_err,dFdt,dFdt_err\n";
+  const double dfdt[] = {-1.4, -1.6, -1.8};
+  for (int seed : {1, 2, 3})
+    csv += fmt::format("r{},circle,6,3,{},0,50,{},0.1,{},0.05\n", seed, seed, 9.9 + 0.1 * seed,
+                       dfdt[seed - 1]);
+  TempFile runs(csv, ".csv");
+  TempFile table("", ".csv");
+  ASSERT_EQ(run_csd("packing " + runs.path() + " --csv -o " + table.path()).status, 0);
+  const auto pack = csd::read_packing_csv(table.path());
+  ASSERT_EQ(pack.size(), 2u); // circle and all
+  EXPECT_EQ(pack[0].shape, "circle");
+  EXPECT_NEAR(pack[0].dFdt.value, std::sqrt(0.04 - 0.0025) / 1.6, 0.01);
+  const auto own = json::parse(run_csd("fit " + runs.path() + " --json").out)["circle"];
+  const auto total = json::parse(
+      run_csd("fit " + runs.path() + " --json --packing " + table.path()).out)["circle"];
+  EXPECT_GT(total["csd_err_stat"].get<double>(), 3 * own["csd_err_stat"].get<double>());
+  const auto bad = run_csd("fit " + runs.path() + " --packing " + runs.path(), true);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.out.find("no column 'scenes'"), std::string::npos) << bad.out; // named
 }
 
 TEST(Cli, StiffDampingIsRefusedFast) {

@@ -1,0 +1,41 @@
+// csd packing: the packing sd of Q and dF/dt per shape, from replicas (csd/packing.h).
+#include "packing.h"
+
+#include "csd/packing.h"
+#include "csd/replicas.h"
+#include "csd/table.h"
+
+#include <fstream>
+#include <ostream>
+
+namespace csdcli {
+
+CLI::App *add_packing(CLI::App &app, PackingOptions &opt) {
+  auto *c = app.add_subcommand(
+      "packing",
+      "Packing scatter (from replicas, csd run --csv/--json outputs): per shape, the relative sd "
+      "of Q and dF/dt between packings that the runs' own errors do not hold, by REML over the "
+      "shape's scenes; csd fit --packing adds it to each run's errors (csd/packing.h)");
+  add_run_tables(c, opt.runs)->check(CLI::ExistingFile);
+  c->add_option("--min-runs", opt.min_runs, "scenes with fewer replicas do not enter")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{2}, std::size_t{1000000}));
+  add_format_flags(c, opt.format,
+                   {{Format::csv, "CSV (docs/results/packing.csv) instead of Markdown"}});
+  add_output_option(c, opt.out);
+  return c;
+}
+
+int cmd_packing(const PackingOptions &opt) {
+  const auto table =
+      csd::packing_table(csd::read_all_runs(opt.runs.files), opt.runs.sel, opt.min_runs);
+  std::ofstream file;
+  std::ostream &os = output(opt.out, file);
+  if (opt.format == Format::csv)
+    csd::write_packing_csv(os, table);
+  else
+    csd::write_packing_markdown(os, table);
+  return 0;
+}
+
+} // namespace csdcli
