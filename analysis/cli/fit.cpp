@@ -145,7 +145,7 @@ CLI::App *add_fit(CLI::App &app, FitOptions &opt) {
                               "write the measured curve (C_SD error of k of the runs against "
                               "their core time, k = 2..n, 200 draws) to this CSV");
   c->add_option("--packing", opt.packing,
-                "add the packing sds of this table (csd packing --format csv, "
+                "add the packing sds of this table (csd packing --csv, "
                 "docs/results/packing.csv) to each run's Q and dF/dt errors, in quadrature")
       ->check(CLI::ExistingFile);
   target->needs(walltimes);

@@ -28,8 +28,8 @@ struct FitOptions {
   std::string out; // "" = stdout
   csd::CsdModelOptions model;
   BudgetOptions budget;
-  std::string
-      packing; // csd packing --csv table whose packing sds widen the runs' errors; "" = none
+  // a csd packing --csv table whose packing sds widen the runs' errors; "" = none
+  std::string packing;
 };
 
 // Registers `fit` on app, filling opt when parsed.

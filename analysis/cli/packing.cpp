@@ -10,23 +10,17 @@
 
 namespace csdcli {
 
-CLI::App *add_packing(CLI::App &app, PackingOptions &opt) {
+CLI::App *add_packing(CLI::App &app, ReplicaOptions &opt) {
   auto *c = app.add_subcommand(
       "packing",
       "Packing scatter (from replicas, csd run --csv/--json outputs): per shape, the relative sd "
       "of Q and dF/dt between packings that the runs' own errors do not hold, by REML over the "
       "shape's scenes; csd fit --packing adds it to each run's errors (csd/packing.h)");
-  add_run_tables(c, opt.runs)->check(CLI::ExistingFile);
-  c->add_option("--min-runs", opt.min_runs, "scenes with fewer replicas do not enter")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{2}, std::size_t{1000000}));
-  add_format_flags(c, opt.format,
-                   {{Format::csv, "CSV (docs/results/packing.csv) instead of Markdown"}});
-  add_output_option(c, opt.out);
+  add_replica_options(c, opt, "CSV (docs/results/packing.csv) instead of Markdown");
   return c;
 }
 
-int cmd_packing(const PackingOptions &opt) {
+int cmd_packing(const ReplicaOptions &opt) {
   const auto table =
       csd::packing_table(csd::read_all_runs(opt.runs.files), opt.runs.sel, opt.min_runs);
   std::ofstream file;

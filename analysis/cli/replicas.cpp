@@ -10,19 +10,22 @@
 
 namespace csdcli {
 
+void add_replica_options(CLI::App *c, ReplicaOptions &opt, const char *csv_help) {
+  add_run_tables(c, opt.runs)->check(CLI::ExistingFile);
+  c->add_option("--min-runs", opt.min_runs, "scenes with fewer replicas are left out")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{2}, std::size_t{1000000}));
+  add_format_flags(c, opt.format, {{Format::csv, csv_help}});
+  add_output_option(c, opt.out);
+}
+
 CLI::App *add_replicas(CLI::App &app, ReplicaOptions &opt) {
   auto *c = app.add_subcommand(
       "replicas",
       "Replicas (runs of one shape, W and L with other seeds, from csd run --csv/--json): the "
       "spread of Q, dF/dt and the per-run C_SD against their quoted errors; pull_sd = 1 when "
       "the errors are right (csd/replicas.h)");
-  add_run_tables(c, opt.runs)->check(CLI::ExistingFile);
-  c->add_option("--min-runs", opt.min_runs, "scenes with fewer replicas are not listed")
-      ->capture_default_str()
-      ->check(CLI::Range(std::size_t{2}, std::size_t{1000000}));
-  add_format_flags(c, opt.format,
-                   {{Format::csv, "CSV (docs/results/replicas.csv) instead of Markdown"}});
-  add_output_option(c, opt.out);
+  add_replica_options(c, opt, "CSV (docs/results/replicas.csv) instead of Markdown");
   return c;
 }
 

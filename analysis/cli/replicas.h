@@ -17,6 +17,10 @@ struct ReplicaOptions {
   std::string out;              // "" = stdout
 };
 
+// The inputs and outputs of `replicas` and `packing` on c: the run tables, --min-runs, the
+// format flags (csv_help for --csv) and -o.
+void add_replica_options(CLI::App *c, ReplicaOptions &opt, const char *csv_help);
+
 // Registers `replicas` on app, filling opt when parsed.
 CLI::App *add_replicas(CLI::App &app, ReplicaOptions &opt);
 // Runs it: one row per scene (shape, W, L) with at least min_runs runs.

@@ -232,6 +232,7 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
   r.insert({{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
             {"CSD_TABLE", fixed(table.str())},
             {"CHECK", fixed(csd::fit_check_table(fits))},
+            {"MODELS", fixed(csd::csd_model_table(runs, fits, g))},
             {"EXCLUDED", fixed(excluded)},
             {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},
             {"RATIO", fixed(csd::run_csd_tables(runs, shapes, g, sel))},

@@ -4,12 +4,9 @@
 #include "csd/table.h"
 #include "silo/gsl_guard.h"
 
-#include <gsl/gsl_roots.h>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <memory>
 #include <set>
 #include <sstream>
 
@@ -76,22 +73,9 @@ OriginFit fit_through_origin(const std::vector<XYPoint> &p) {
     hi += w;
   }
   double c = c0;
-  if (dchi2(lo, &params) * dchi2(hi, &params) <= 0) {
-    const silo::GslStatusScope gsl;
-    const char *what = "The through-origin C_SD fit (Brent root of dS/dC)";
-    const char *advice = "check the runs' Q, dF/dt and errors for absurd values.";
-    std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
-        gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-    if (!s) silo::check_gsl(GSL_ENOMEM, what, "out of memory.");
-    silo::check_gsl(gsl_root_fsolver_set(s.get(), &fn, lo, hi), what, advice);
-    for (int it = 0; it < 200; ++it) {
-      silo::check_gsl(gsl_root_fsolver_iterate(s.get()), what, advice);
-      c = gsl_root_fsolver_root(s.get());
-      if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s.get()),
-                                 gsl_root_fsolver_x_upper(s.get()), 0, 1e-14) == GSL_SUCCESS)
-        break;
-    }
-  }
+  if (dchi2(lo, &params) * dchi2(hi, &params) <= 0)
+    c = silo::brent_root(fn, lo, hi, 0, 1e-14, "The through-origin C_SD fit (Brent root of dS/dC)",
+                         "check the runs' Q, dF/dt and errors for absurd values.");
   OriginFit f;
   f.slope = c;
   f.chi2 = chi2_at(p, c);

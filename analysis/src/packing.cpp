@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 #include <gsl/gsl_min.h>
-#include <gsl/gsl_roots.h>
 
 #include <algorithm>
 #include <cmath>
@@ -62,22 +61,9 @@ double crossing(Scenes &sc, double level, double a, double b) {
                     return neg_log_reml(f, s->sc) - s->level;
                   },
                   &sh};
-  const silo::GslStatusScope gsl;
-  const char *what = "The packing scatter's likelihood interval (Brent root)";
-  const char *advice = "check the replicas' values and errors for absurd values.";
-  std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> s(
-      gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-  if (!s) silo::check_gsl(GSL_ENOMEM, what, "out of memory.");
-  silo::check_gsl(gsl_root_fsolver_set(s.get(), &fn, a, b), what, advice);
-  double x = 0.5 * (a + b);
-  for (int it = 0; it < 200; ++it) {
-    silo::check_gsl(gsl_root_fsolver_iterate(s.get()), what, advice);
-    x = gsl_root_fsolver_root(s.get());
-    if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s.get()), gsl_root_fsolver_x_upper(s.get()),
-                               1e-7, 0) == GSL_SUCCESS)
-      break;
-  }
-  return x;
+  return silo::brent_root(fn, a, b, 1e-7, 0,
+                          "The packing scatter's likelihood interval (Brent root)",
+                          "check the replicas' values and errors for absurd values.");
 }
 
 } // namespace

@@ -115,6 +115,34 @@ Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSele
 }
 
 /* ---------------------------------------------------------------------- */
+// One row per shape's model.
+std::string csd_model_table(const std::vector<RunRow> &runs, const std::vector<ShapeFit> &fits,
+                            double g) {
+  std::string out =
+      table_head("shape", {"runs", "chi2/ndof, through origin", "model", "chi2/ndof, model",
+                           "C_SD at L_ref, W_ref", "dC_SD/dL (per d)", "systematic"});
+  for (const auto &f : fits) {
+    if (f.sources.size() < 2) continue;
+    CsdModel m;
+    try {
+      m = fit_csd_model(runs, f, g);
+    } catch (const AnalysisError &e) { // e.g. no run at the reference width
+      out += fmt::format("| {} | {} | {:.2f} | - ({}) | | | | |\n", f.shape, f.sources.size(),
+                         f.origin.chi2 / static_cast<double>(f.origin.ndof), e.what());
+      continue;
+    }
+    const std::string slope = m.slope_L != 0
+                                  ? fmt::format("{:.4f} ± {:.4f}", m.slope_L, m.slope_L_err)
+                                  : std::string("-");
+    out += fmt::format("| {} | {} | {:.2f} | {} | {:.2f} | {:.3f} ± {:.3f} (L = {:g}, W = {:g}) | "
+                       "{} | {:.3f} |\n",
+                       f.shape, m.n, f.origin.chi2 / static_cast<double>(f.origin.ndof), m.model,
+                       m.chi2_ndof, m.csd_ref, m.csd_ref_err, m.L_ref, m.W_ref, slope, m.csd_syst);
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
 // The distinct W of the obstacle runs.
 std::vector<double> obstacle_widths(const std::vector<RunRow> &runs) {
   std::set<double> w;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "csd/csdfit.h"
+#include "csd/csdmodel.h"
 #include "csd/report.h"
 #include "csd/run.h"
 
@@ -42,6 +43,12 @@ Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSele
 // Per fitted shape: its runs, the runs left out, chi2/ndof, and the free-intercept slope and
 // intercept ("-" with fewer than 3 runs).
 std::string fit_check_table(const std::vector<ShapeFit> &fits);
+
+// Per fitted shape of at least 2 runs: the C_SD model csd fit chooses (csd/csdmodel.h), its
+// chi2/ndof beside the through-origin fit's, C_SD at the reference scene, its slope in L and the
+// systematic error of the definition.
+std::string csd_model_table(const std::vector<RunRow> &runs, const std::vector<ShapeFit> &fits,
+                            double g);
 
 // Per fitted shape: C_SD and the loading-band width W_band = C_SD W_flow with W_flow the silo's
 // width (kSiloWidth), in d and in mm (Units' d).

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
 
 #include <string>
 
@@ -28,5 +29,11 @@ class GslStatusScope {
 // Throws NumericalError "<what> failed: <GSL's reason> (GSL error <status>); <advice>" unless
 // status is GSL_SUCCESS.
 void check_gsl(int status, const std::string &what, const std::string &advice);
+
+// The root of fn in [lo, hi], which must bracket a sign change, by GSL's Brent solver: the
+// bracket is narrowed to epsabs + epsrel |x| (at most 200 iterations). Holds its own
+// GslStatusScope; a GSL failure throws as check_gsl, with `what` and `advice`.
+double brent_root(gsl_function &fn, double lo, double hi, double epsabs, double epsrel,
+                  const std::string &what, const std::string &advice);
 
 } // namespace silo
