@@ -1,10 +1,13 @@
 // The reproduction report's tables: cells computed from tiny fixtures of runs and fits.
 #include "csd/report_tables.h"
 
+#include "csd/errors.h"
 #include "csd/table.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -71,4 +74,36 @@ TEST(ReportTables, BarWidth) {
   EXPECT_EQ(csd::bar_width_table(s), "| bar width (d) | W = 4 d | paper (simulation) |\n"
                                      "|---|---|---|\n| 6 | 0.250 ± 0.010 | 0.286 ± 0.014 |\n"
                                      "| 8 | 0.300 ± 0.020 | - |\n");
+}
+
+// @CSD SHAPE W@ and @CSD_SIGMA A WA B WB@: the fit over the runs of one width (or all), and the
+// distance of two fits in combined errors, each computed here from fit_by_shape; a width or a
+// shape without a fit, or a wrong word count, is an error naming the placeholder.
+TEST(ReportTables, CsdPlaceholders) {
+  std::vector<csd::RunRow> at4, at6;
+  for (double L : {1, 2, 3}) {
+    at4.push_back(run("circle", 4, L, 0.4));
+    at6.push_back(run("circle", 6, L, 0.3));
+  }
+  std::vector<csd::RunRow> all = at4;
+  all.insert(all.end(), at6.begin(), at6.end());
+  const auto r = csd::csd_renderers(all, 1.0, {});
+  const auto f4 = csd::fit_by_shape(at4).at(0).origin, f6 = csd::fit_by_shape(at6).at(0).origin,
+             fa = csd::fit_by_shape(all).at(0).origin;
+  EXPECT_EQ(r.at("CSD")("circle 4"), fmt::format("{:.3f} ± {:.3f}", 0.4, f4.slope_err));
+  EXPECT_EQ(r.at("CSD")("circle 6"), fmt::format("{:.3f} ± {:.3f}", 0.3, f6.slope_err));
+  EXPECT_EQ(r.at("CSD")("circle all"), fmt::format("{:.3f} ± {:.3f}", fa.slope, fa.slope_err));
+  EXPECT_EQ(r.at("CSD_SIGMA")("circle 4 circle 6"),
+            fmt::format("{:+.1f}", (f4.slope - f6.slope) / std::hypot(f4.slope_err, f6.slope_err)));
+  auto message = [&](const std::string &name, const std::string &arg) {
+    try {
+      r.at(name)(arg);
+    } catch (const csd::InputError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("CSD", "circle 5").find("width 5"), std::string::npos);
+  EXPECT_NE(message("CSD", "square 4").find("square has no C_SD fit at W = 4"), std::string::npos);
+  EXPECT_NE(message("CSD_SIGMA", "circle 4 circle").find("needs 4 words"), std::string::npos);
 }
