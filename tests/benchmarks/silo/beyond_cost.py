@@ -8,7 +8,7 @@ PHASE is fill (the runs before the exit opens) or discharge (the runs after it; 
 log, those after its last resume), default both. Each row sums LAMMPS's "Loop time" blocks of
 that phase: the simulated time (steps x dt), the wall time, the CPU time (wall x the "% CPU use"
 LAMMPS reports x ranks: what the runs got of the shared cores, the core-seconds a cluster
-charges) and the mean atom count. A file LOG.load next to LOG (two lines: the load average at the
+charges), both per simulated time unit, and the mean atom count. A file LOG.load next to LOG (two lines: the load average at the
 start and the end, as /proc/loadavg) adds the machine's load to the row.
 
 predict: the core-hours of the studies of STUDIES below (each point L_VALUES x REPLICAS scenes
@@ -29,20 +29,22 @@ CPU = re.compile(r"^(\S+)% CPU use with (\d+) MPI tasks")
 SCENE = re.compile(r"^SiloCSD scene: .* ngrains=(\d+) ")
 DT = re.compile(r"^SiloCSD: t_contact=\S+ at v=\S+ dt=(\S+) ")
 COLUMNS = ["label", "box_w", "grain_d", "dispersity", "ngrains", "phase", "ranks", "sim_time",
-           "atoms", "wall_s", "cpu_s", "cpu_pct", "cpu_s_per_time", "ns_per_atom_step",
-           "load_start", "load_end"]
+           "atoms", "wall_s", "cpu_s", "cpu_pct", "cpu_s_per_time", "wall_s_per_time",
+           "ns_per_atom_step", "load_start", "load_end"]
 
 
 BOX = re.compile(r"^region\s+box block 0 ([^$\s]+) ")
-SIZES = re.compile(r"^SiloCSD scene: .* grain_d=(\S+) dispersity=(\S+) ")
+SIZES = re.compile(r"^SiloCSD scene: .* box_w=(\S+) grain_d=(\S+) dispersity=(\S+) ")
 
 
 def scene_sizes(lines):
-    """(box_w, grain_d, dispersity) from the commands the log echoes with their values."""
-    box = [m.group(1) for m in map(BOX.match, lines) if m]
+    """(box_w, grain_d, dispersity) from the scene line in.silo prints, else (an in.silo
+    without them) box_w from the region command the log echoes with its value."""
     sizes = [m.groups() for m in map(SIZES.match, lines) if m]
-    grain_d, dispersity = sizes[-1] if sizes else ("1", "0")  # an in.silo without them
-    return (box[-1] if box else ""), grain_d, dispersity
+    if sizes:
+        return sizes[-1]
+    box = [m.group(1) for m in map(BOX.match, lines) if m]
+    return (box[-1] if box else ""), "1", "0"
 
 
 def phases(lines):
@@ -96,7 +98,7 @@ def rows(label, path, want):
                "phase": phase, "ranks": b[-1][1], "sim_time": f"{t:.4g}",
                "atoms": round(atom_steps / steps), "wall_s": f"{wall:.4g}", "cpu_s": f"{cpu:.4g}",
                "cpu_pct": f"{100 * cpu / (wall * b[-1][1]):.3g}",
-               "cpu_s_per_time": f"{cpu / t:.4g}",
+               "cpu_s_per_time": f"{cpu / t:.4g}", "wall_s_per_time": f"{wall / t:.4g}",
                "ns_per_atom_step": f"{1e9 * cpu / atom_steps:.4g}",
                "load_start": load[0], "load_end": load[1] if len(load) > 1 else ""}
 
