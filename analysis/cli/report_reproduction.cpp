@@ -12,6 +12,7 @@
 #include "csd/report_tables.h"
 #include "csd/shapes.h"
 #include "csd/table.h"
+#include "csd/thresholds.h"
 
 #include <fmt/format.h>
 
@@ -232,6 +233,10 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
   r.insert({{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
             {"CSD_TABLE", fixed(table.str())},
             {"CHECK", fixed(csd::fit_check_table(fits))},
+            {"THRESHOLD",
+             [](const std::string &name) {
+               return fmt::format("{:g}", csd::threshold(csd::thresholds(), name));
+             }},
             {"MODELS", fixed(csd::csd_model_table(runs, fits, g))},
             {"EXCLUDED", fixed(excluded)},
             {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},

@@ -22,15 +22,25 @@ namespace {
 constexpr const char *kColumns[] = {"name", "value", "unit", "meaning"};
 constexpr std::size_t kNColumns = std::size(kColumns);
 
-// A threshold of the file: its name, and whether its value is a fraction (in (0, 1), else > 0).
+// A threshold of the file: its name, whether its value is a fraction (in (0, 1), else > 0), and
+// the member of Thresholds that holds it.
 struct Known {
   const char *name;
   bool fraction;
+  double Thresholds::*value;
 };
-constexpr Known kKnown[] = {{"clog_time", false},
-                            {"empty_frac", true},
-                            {"min_window_grains", false},
-                            {"steady_drift", true}};
+constexpr Known kKnown[] = {{"clog_time", false, &Thresholds::clog_time},
+                            {"empty_frac", true, &Thresholds::empty_frac},
+                            {"min_window_grains", false, &Thresholds::min_window_grains},
+                            {"steady_drift", true, &Thresholds::steady_drift}};
+
+// The names of kKnown, comma separated, for messages.
+std::string known_names() {
+  std::string names;
+  for (const auto &k : kKnown)
+    names += std::string(names.empty() ? "" : ", ") + k.name;
+  return names;
+}
 
 constexpr const char *kBegin =
     "# ---- thresholds: generated from inputs/thresholds.tsv (csd shapes --in-silo "
@@ -61,14 +71,10 @@ Thresholds parse_thresholds(std::istream &in, const std::string &source) {
                            std::to_string(kNColumns) + ".");
     const auto known = std::find_if(std::begin(kKnown), std::end(kKnown),
                                     [&](const Known &k) { return f[0] == k.name; });
-    if (known == std::end(kKnown)) {
-      std::string names;
-      for (const auto &k : kKnown)
-        names += std::string(names.empty() ? "" : ", ") + k.name;
+    if (known == std::end(kKnown))
       throw ParseError(source, no,
-                       "the threshold " + quote_text(f[0]) + " is not one csd knows (" + names +
-                           ").");
-    }
+                       "the threshold " + quote_text(f[0]) + " is not one csd knows (" +
+                           known_names() + ").");
     if (!seen.insert(f[0]).second)
       throw ParseError(source, no, "the threshold " + f[0] + " is listed twice.");
     double x = 0;
@@ -78,22 +84,20 @@ Thresholds parse_thresholds(std::istream &in, const std::string &source) {
       throw ParseError(source, no,
                        "the threshold " + f[0] + " has the value " + quote_text(f[1]) +
                            ", not a number " + (known->fraction ? "between 0 and 1." : "above 0."));
-    if (f[0] == "clog_time") {
-      t.clog_time = x;
-      t.clog_time_text = f[1];
-    } else if (f[0] == "empty_frac") {
-      t.empty_frac = x;
-      t.empty_frac_text = f[1];
-    } else if (f[0] == "min_window_grains") {
-      t.min_window_grains = x;
-    } else {
-      t.steady_drift = x;
-    }
+    t.*(known->value) = x;
+    if (f[0] == "clog_time") t.clog_time_text = f[1];
+    if (f[0] == "empty_frac") t.empty_frac_text = f[1];
   }
   for (const auto &k : kKnown)
     if (!seen.count(k.name))
       throw ParseError(source, 0, std::string("the file has no threshold ") + k.name + ".");
   return t;
+}
+
+double threshold(const Thresholds &t, const std::string &name) {
+  for (const auto &k : kKnown)
+    if (name == k.name) return t.*(k.value);
+  throw InputError("There is no threshold " + quote_text(name) + " (" + known_names() + ").");
 }
 
 Thresholds read_thresholds(const std::string &path) {

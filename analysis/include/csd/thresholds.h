@@ -25,6 +25,10 @@ struct Thresholds {
 Thresholds parse_thresholds(std::istream &in, const std::string &source);
 Thresholds read_thresholds(const std::string &path);
 
+// The value of the threshold `name` (its name in the file); InputError, listing the names, for
+// any other.
+double threshold(const Thresholds &t, const std::string &name);
+
 // The copy of inputs/thresholds.tsv built into csd; read once.
 const Thresholds &thresholds();
 

@@ -64,6 +64,13 @@ TEST(Thresholds, ParsesAFixtureInAnyOrder) {
   EXPECT_EQ(t.min_window_grains, 50);
   EXPECT_EQ(t.steady_drift, 0.2);
   EXPECT_EQ(t.source, "fixture.tsv");
+  // by name, as the reports' @THRESHOLD NAME@ reads them
+  EXPECT_EQ(csd::threshold(t, "min_window_grains"), 50);
+  EXPECT_EQ(csd::threshold(t, "clog_time"), 2.5);
+  EXPECT_EQ(csd::threshold(t, "empty_frac"), 0.5);
+  EXPECT_EQ(csd::threshold(t, "steady_drift"), 0.2);
+  expect_error<csd::InputError>([&] { csd::threshold(t, "tclog"); },
+                                {"no threshold 'tclog'", "min_window_grains"});
 }
 
 TEST(Thresholds, RefusesBadFiles) {
