@@ -230,6 +230,7 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
   }
   csd::Renderers r = csd::cause_renderers(causes);
   r.merge(csd::csd_renderers(runs, g, sel));
+  r.merge(csd::run_renderers(runs, g, sel));
   r.insert({{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
             {"CSD_TABLE", fixed(table.str())},
             {"CHECK", fixed(csd::fit_check_table(fits))},

@@ -186,11 +186,12 @@ Renderers cause_renderers(const std::vector<CauseRow> &rows) {
       if (field == "sigma" && !std::isnan(r.sigma)) return fmt::format("{:+.1f}", r.sigma);
       if (field == "shift" && !std::isnan(r.shift))
         return fmt::format("{:+.3f} ± {:.3f}", r.shift, r.shift_err);
+      if (field == "gap" && r.paper) return fmt::format("{:+.3f}", *r.paper - r.csd);
       if (field == "runs") return std::to_string(r.runs);
       throw InputError("the causes row " + shape + " " + variant + " W = " + W + " has no " +
                        field +
-                       " (csd, sigma, shift or runs; sigma needs a paper value, shift "
-                       "a base).");
+                       " (csd, sigma, gap, shift or runs; sigma and gap need a paper value, "
+                       "shift a base).");
     }
     throw InputError("the causes table has no row for " + shape + ", variant " + variant +
                      ", W = " + W + ": run that variant or correct the template.");

@@ -6,11 +6,13 @@
 #include "csd/table.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -100,7 +102,38 @@ Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSele
     if (w.size() != n) throw InputError(fmt::format("@{} {}@ needs {} words.", name, arg, n));
     return w;
   };
-  return {{"CSD",
+  // the C_SD model of each shape fitted over all widths, by name
+  auto models = std::make_shared<std::map<std::string, CsdModel>>();
+  for (const auto &f : fits_or_none(runs, g, sel)) {
+    if (f.sources.size() < 2) continue;
+    try {
+      (*models)[f.shape] = fit_csd_model(runs, f, g);
+    } catch (const AnalysisError &) { // no model for this shape: its placeholders say so
+    }
+  }
+  return {{"PAPER",
+           [](const std::string &shape) {
+             const auto p = paper_csd(shape);
+             if (!p)
+               throw InputError("@PAPER " + shape +
+                                "@: the paper gives no C_SD for that shape (inputs/shapes.tsv).");
+             return fmt::format("{:.3f} ± {:.3f}", p->simulation, p->simulation_err);
+           }},
+          {"CSD_DL",
+           [=](const std::string &arg) {
+             std::istringstream in(arg);
+             std::string shape, extra;
+             double dL = 0;
+             if (!(in >> shape >> dL) || (in >> extra))
+               throw InputError("@CSD_DL " + arg + "@ needs a shape and a change of L (d).");
+             const auto m = models->find(shape);
+             if (m == models->end())
+               throw InputError("@CSD_DL " + arg + "@: shape " + shape +
+                                " has no C_SD model (fewer than 2 runs fitted).");
+             return fmt::format("{:.3f} ± {:.3f}", m->second.slope_L * dL,
+                                m->second.slope_L_err * std::fabs(dL));
+           }},
+          {"CSD",
            [=](const std::string &arg) {
              const auto w = words(arg, 2, "CSD");
              const auto [c, e] = lookup("CSD " + arg, w[0], w[1]);
@@ -111,6 +144,72 @@ Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSele
              const auto [a, ea] = lookup("CSD_SIGMA " + arg, w[0], w[1]);
              const auto [b, eb] = lookup("CSD_SIGMA " + arg, w[2], w[3]);
              return fmt::format("{:+.1f}", (a - b) / std::hypot(ea, eb));
+           }}};
+}
+
+/* ---------------------------------------------------------------------- */
+// The placeholders' words as numbers; the runs of a scene and of a range of L.
+Renderers run_renderers(const std::vector<RunRow> &runs, double g, const FitSelection &sel) {
+  constexpr double kTol = 0.05; // d: the grid's L are given to 0.1 d
+  auto words = [](const std::string &name, const std::string &arg, std::size_t n) {
+    std::istringstream in(arg);
+    std::vector<std::string> w(std::istream_iterator<std::string>(in), {});
+    if (w.size() != n)
+      throw InputError(fmt::format("@{} {}@ needs {} words: a shape, W (d) and {}.", name, arg, n,
+                                   n == 3 ? "L (d)" : "two bounds on L (d)"));
+    std::vector<double> x;
+    for (std::size_t i = 1; i < n; ++i) {
+      try {
+        x.push_back(std::stod(w[i]));
+      } catch (const std::exception &) {
+        throw InputError(fmt::format("@{} {}@: {} is not a number (d).", name, arg, w[i]));
+      }
+    }
+    return std::make_pair(w[0], x);
+  };
+  // the runs of the shape at W with lo <= L <= hi, in the order of runs
+  auto select = [runs](const std::string &shape, double W, double lo, double hi) {
+    std::vector<const RunRow *> out;
+    for (const auto &r : runs)
+      if (r.meta.shape == shape && r.has_force && std::fabs(r.meta.W - W) < kTol &&
+          r.meta.L > lo - kTol && r.meta.L < hi + kTol)
+        out.push_back(&r);
+    return out;
+  };
+  auto value = [g](const RunRow &r) { return -std::copysign(run_csd(r, g).csd, r.dFdt); };
+  auto none = [](const std::string &name, const std::string &arg, const char *what) {
+    return InputError(fmt::format("@{} {}@: the runs have no {}.", name, arg, what));
+  };
+  return {{"RUN_CSD",
+           [=](const std::string &arg) {
+             const auto [shape, x] = words("RUN_CSD", arg, 3);
+             const auto rs = select(shape, x[0], x[1], x[1]);
+             if (rs.empty()) throw none("RUN_CSD", arg, "run of that shape at that W and L");
+             return fmt::format("{:.2f}", value(*rs.back()));
+           }},
+          {"RUN_CSD_RANGE",
+           [=](const std::string &arg) {
+             const auto [shape, x] = words("RUN_CSD_RANGE", arg, 4);
+             std::vector<double> v;
+             for (const RunRow *r : select(shape, x[0], x[1], x[2]))
+               if (!sel.too_few_grains(*r)) v.push_back(value(*r));
+             if (v.empty()) throw none("RUN_CSD_RANGE", arg, "kept run of that shape, W and L");
+             const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+             const std::string a = fmt::format("{:.2f}", *lo), b = fmt::format("{:.2f}", *hi);
+             return a == b ? a : a + "-" + b;
+           }},
+          {"LEFT_OUT_L", [=](const std::string &arg) {
+             const auto [shape, x] = words("LEFT_OUT_L", arg, 3);
+             std::set<double> Ls;
+             for (const RunRow *r : select(shape, x[0], x[1], HUGE_VAL))
+               if (sel.too_few_grains(*r)) Ls.insert(r->meta.L);
+             if (Ls.empty()) throw none("LEFT_OUT_L", arg, "run left out at that W from that L");
+             std::vector<std::string> s;
+             for (double L : Ls)
+               s.push_back(fmt::format("{:g}", L));
+             const std::string last = s.back();
+             s.pop_back();
+             return s.empty() ? last : fmt::format("{} and {}", fmt::join(s, ", "), last);
            }}};
 }
 

@@ -52,8 +52,9 @@ void write_causes_csv(std::ostream &os, const std::vector<CauseRow> &rows);
 void write_causes_markdown(std::ostream &os, const std::vector<CauseRow> &rows);
 
 // A report's placeholders from the rows: @CAUSES@ the Markdown table, and @CAUSE SHAPE VARIANT
-// W FIELD@ one value of one row (W a width in d or "all"; FIELD csd, sigma, shift or runs: "0.410
-// ± 0.006", "+3.0", "-0.038 ± 0.011", "24"). A row or field that is not there throws InputError.
+// W FIELD@ one value of one row (W a width in d or "all"; FIELD csd, sigma, gap (the paper's value
+// minus csd), shift or runs: "0.410 ± 0.006", "+3.0", "-0.037", "-0.038 ± 0.011", "24"). A row or
+// field that is not there throws InputError.
 Renderers cause_renderers(const std::vector<CauseRow> &rows);
 
 } // namespace csd

@@ -36,9 +36,22 @@ std::string run_csd_tables(const std::vector<RunRow> &runs, const std::vector<st
 // A report's placeholders for values of the fits over the runs: @CSD SHAPE W@, the C_SD of the
 // shape's runs at exit width W (d) or over "all" widths ("0.436 ± 0.015"), and @CSD_SIGMA A WA
 // B WB@, the distance of shape A's C_SD at width WA from shape B's at WB in combined errors
-// ("+5.6").
+// ("+5.6"); @PAPER SHAPE@, the paper's simulated C_SD of the shape ("0.373 ± 0.011"); and
+// @CSD_DL SHAPE DL@, the change of the shape's C_SD model (csd/csdmodel.h, over all widths) over
+// a change DL (d) of L ("0.002 ± 0.001"; 0 for a model without an L trend).
 // The renderers throw InputError, naming the placeholder, for a shape or width without a fit.
 Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSelection &sel);
+
+// A report's placeholders for single runs of runs (one run per scene; the last of a scene
+// otherwise, as run_csd_tables shows it), L and W in d, matched to 0.05 d:
+//   @RUN_CSD SHAPE W L@            the run's -dF/dt / (g Q_mass) to 2 decimals ("0.31");
+//   @RUN_CSD_RANGE SHAPE W LO HI@  the lowest and highest of it over the shape's runs at W with
+//                                  LO <= L <= HI that the fits keep ("0.28-0.44"; one value
+//                                  when both round alike);
+//   @LEFT_OUT_L SHAPE W LO@        the L of the shape's runs at W with L >= LO that the fits
+//                                  leave out (sel), "12.6 and 14.2".
+// The renderers throw InputError, naming the placeholder, when no run matches.
+Renderers run_renderers(const std::vector<RunRow> &runs, double g, const FitSelection &sel);
 
 // Per fitted shape: its runs, the runs left out, chi2/ndof, and the free-intercept slope and
 // intercept ("-" with fewer than 3 runs).

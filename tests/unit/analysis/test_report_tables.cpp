@@ -31,6 +31,17 @@ csd::RunRow run(const std::string &shape, double W, double L, double c, double t
   return r;
 }
 
+/* ---------------------------------------------------------------------- */
+// The InputError message of a placeholder, or "no error".
+std::string message(const csd::Renderers &r, const std::string &name, const std::string &arg) {
+  try {
+    r.at(name)(arg);
+  } catch (const csd::InputError &e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 } // namespace
 
 // C_SD per W: the fit's value and runs in its cell, "- (0)" when the W's runs were all left out
@@ -95,15 +106,69 @@ TEST(ReportTables, CsdPlaceholders) {
   EXPECT_EQ(r.at("CSD")("circle all"), fmt::format("{:.3f} ± {:.3f}", fa.slope, fa.slope_err));
   EXPECT_EQ(r.at("CSD_SIGMA")("circle 4 circle 6"),
             fmt::format("{:+.1f}", (f4.slope - f6.slope) / std::hypot(f4.slope_err, f6.slope_err)));
-  auto message = [&](const std::string &name, const std::string &arg) {
-    try {
-      r.at(name)(arg);
-    } catch (const csd::InputError &e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message("CSD", "circle 5").find("width 5"), std::string::npos);
-  EXPECT_NE(message("CSD", "square 4").find("square has no C_SD fit at W = 4"), std::string::npos);
-  EXPECT_NE(message("CSD_SIGMA", "circle 4 circle").find("needs 4 words"), std::string::npos);
+  EXPECT_NE(message(r, "CSD", "circle 5").find("width 5"), std::string::npos);
+  EXPECT_NE(message(r, "CSD", "square 4").find("square has no C_SD fit at W = 4"),
+            std::string::npos);
+  EXPECT_NE(message(r, "CSD_SIGMA", "circle 4 circle").find("needs 4 words"), std::string::npos);
+}
+
+// @RUN_CSD SHAPE W L@, @RUN_CSD_RANGE SHAPE W LO HI@ and @LEFT_OUT_L SHAPE W LO@: one run's
+// ratio, the range over the kept runs (a run with too few grains is not in it) and the L of the
+// runs left out, each matched to 0.05 d; a scene without a run is an error naming the
+// placeholder.
+TEST(ReportTables, RunPlaceholders) {
+  const std::vector<csd::RunRow> runs = {run("circle", 4, 1.6, 0.31), run("circle", 4, 3.2, 0.44),
+                                         run("circle", 4, 4.7, 0.28), run("circle", 4, 6.3, 0.9, 1),
+                                         run("circle", 4, 7.9, 0.35), run("circle", 4, 9.5, 0.5, 1),
+                                         run("circle", 6, 1.6, 0.2)};
+  const auto r = csd::run_renderers(runs, 1.0, {});
+  EXPECT_EQ(r.at("RUN_CSD")("circle 4 3.2"), "0.44");
+  EXPECT_EQ(r.at("RUN_CSD")("circle 4 3.23"), "0.44");
+  EXPECT_EQ(r.at("RUN_CSD")("circle 4 6.3"), "0.90"); // left out of the fits, but shown
+  EXPECT_EQ(r.at("RUN_CSD_RANGE")("circle 4 0 16"), "0.28-0.44");
+  EXPECT_EQ(r.at("RUN_CSD_RANGE")("circle 4 4.7 9.5"), "0.28-0.35");
+  EXPECT_EQ(r.at("RUN_CSD_RANGE")("circle 6 0 16"), "0.20");
+  EXPECT_EQ(r.at("LEFT_OUT_L")("circle 4 0"), "6.3 and 9.5");
+  EXPECT_EQ(r.at("LEFT_OUT_L")("circle 4 7"), "9.5");
+  EXPECT_EQ(message(r, "RUN_CSD", "circle 4 2.5"),
+            "@RUN_CSD circle 4 2.5@: the runs have no run of that shape at that W and L.");
+  EXPECT_EQ(message(r, "RUN_CSD_RANGE", "circle 4 6 6.5"),
+            "@RUN_CSD_RANGE circle 4 6 6.5@: the runs have no kept run of that shape, W and L.");
+  EXPECT_EQ(message(r, "LEFT_OUT_L", "circle 6 0"),
+            "@LEFT_OUT_L circle 6 0@: the runs have no run left out at that W from that L.");
+  EXPECT_EQ(message(r, "RUN_CSD", "circle 4"),
+            "@RUN_CSD circle 4@ needs 3 words: a shape, W (d) and L (d).");
+  EXPECT_EQ(message(r, "RUN_CSD", "circle four 3.2"),
+            "@RUN_CSD circle four 3.2@: four is not a number (d).");
+}
+
+// @PAPER SHAPE@ is the paper's simulated value (inputs/shapes.tsv); @CSD_DL SHAPE DL@ the shape's
+// C_SD model's change over DL, here of a trend in L that the model must find.
+TEST(ReportTables, PaperAndModelPlaceholders) {
+  std::vector<csd::RunRow> runs;
+  for (double L : {2, 4, 6, 8, 10, 12})
+    runs.push_back(run("circle", 6, L, 0.25 + 0.02 * L));
+  const auto r = csd::csd_renderers(runs, 1.0, {});
+  const auto p = csd::paper_csd("bar10");
+  ASSERT_TRUE(p);
+  EXPECT_EQ(r.at("PAPER")("bar10"),
+            fmt::format("{:.3f} ± {:.3f}", p->simulation, p->simulation_err));
+  const auto m = csd::fit_csd_model(runs, csd::fit_by_shape(runs).at(0), 1.0);
+  EXPECT_EQ(m.model, "L trend");
+  EXPECT_NEAR(m.slope_L, 0.02, 3 * m.slope_L_err);
+  EXPECT_EQ(r.at("CSD_DL")("circle 0.5"),
+            fmt::format("{:.3f} ± {:.3f}", 0.5 * m.slope_L, 0.5 * m.slope_L_err));
+  try {
+    r.at("PAPER")("square");
+    ADD_FAILURE() << "no error for a shape the paper did not study";
+  } catch (const csd::InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("the paper gives no C_SD for that shape"),
+              std::string::npos);
+  }
+  try {
+    r.at("CSD_DL")("bar6 0.5");
+    ADD_FAILURE() << "no error for a shape without a model";
+  } catch (const csd::InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("bar6 has no C_SD model"), std::string::npos);
+  }
 }
