@@ -6,6 +6,7 @@
 #include "fit.h"
 
 #include "csd/plot.h"
+#include "csd/stability_study.h"
 #include "csd/table.h"
 
 #include <fmt/format.h>
@@ -44,8 +45,9 @@ std::string collision_table(const std::string &path) {
 }
 
 /* ---------------------------------------------------------------------- */
-// Every run of the study at the output interval 0.05 (results.csv): its contact parameters,
-// Q and dF/dt with their errors (naive OLS in brackets), the analysed window and the wall times.
+// Every run of the study at the output interval csd::kStudyTout (results.csv): its contact
+// parameters, Q and dF/dt with their errors (naive OLS in brackets), the analysed window and the
+// wall times.
 std::string runs_table(const csd::CsvTable &t) {
   const auto c = [&](const char *name) { return t.column(name); };
   const std::size_t run = c("run"), window = c("window"), kn = c("kn"), gamma = c("gamma_n"),
@@ -60,7 +62,7 @@ std::string runs_table(const csd::CsvTable &t) {
       "(naive) | \\|dF/dt\\|/(g Q_mass) | analysed | discharge t | fill wall s | discharge "
       "wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.number(r, tout) != 0.05) continue;
+    if (t.number(r, tout) != csd::kStudyTout) continue;
     const auto n = [&](std::size_t col) { return t.number(r, col); };
     out += fmt::format("| {} | {} | {} | {:.4g} | {:.4f} | {:.3g} | {:.1f} | {:.3f} +- {:.3f} "
                        "({:.3f}) | {:.3f} +- {:.3f} ({:.3f}) | {:.3f} +- {:.3f} | {:.0f}-{:.0f} | "
@@ -185,11 +187,13 @@ csd::Renderers stability_report(const ReportPaths &p) {
                                stiff_curve, dir + "/budget_kn2e8.json")}};
   csd::plot_error_vs_core(core_curves(soft_curve, "kn = 2e5"), core_curves(stiff_curve, "kn = 2e8"),
                           kTargetError, "error_vs_core", p.plot);
-  return {{"COLLISION",
-           [f = dir + "/collision.csv"](const std::string &) { return collision_table(f); }},
-          {"RUNS", [t = runs_table(results)](const std::string &) { return t; }},
-          {"TOUT", [t = tout_table(results)](const std::string &) { return t; }},
-          {"BUDGET", [t = budget_table(budgets)](const std::string &) { return t; }}};
+  csd::Renderers r = csd::stability_renderers(results);
+  r.insert({{"COLLISION",
+             [f = dir + "/collision.csv"](const std::string &) { return collision_table(f); }},
+            {"RUNS", [t = runs_table(results)](const std::string &) { return t; }},
+            {"TOUT", [t = tout_table(results)](const std::string &) { return t; }},
+            {"BUDGET", [t = budget_table(budgets)](const std::string &) { return t; }}});
+  return r;
 }
 
 } // namespace csdcli

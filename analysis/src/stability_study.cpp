@@ -12,8 +12,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <map>
 #include <ostream>
 #include <sstream>
 
@@ -169,6 +172,98 @@ std::string stability_table(const std::vector<std::string> &run_dirs, std::ostre
       out += row + "\n";
   }
   return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// The rows of each run in its automatic window at kStudyTout, looked up by name.
+Renderers stability_renderers(const CsvTable &t) {
+  const std::size_t run = t.column("run"), window = t.column("window"), tout = t.column("tout");
+  auto value = [t, run, window, tout](const std::string &ph, const std::string &name,
+                                      const std::string &column) {
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+      if (t.rows[r][run] == name && t.rows[r][window] == "auto" && t.number(r, tout) == kStudyTout)
+        return t.number(r, t.column(column));
+    throw InputError(fmt::format("@{}@: results.csv has no run {} in the automatic window at "
+                                 "output interval {:g}.",
+                                 ph, name, kStudyTout));
+  };
+  struct Args {
+    std::vector<std::string> w;
+    int dec = 3;
+  };
+  // the placeholder's words: `fixed` of them before DEC, then DEC, then at least `more` runs
+  auto words = [](const std::string &ph, const std::string &arg, std::size_t fixed,
+                  std::size_t more) {
+    std::istringstream in(arg);
+    std::vector<std::string> w(std::istream_iterator<std::string>(in), {});
+    Args a;
+    if (w.size() < fixed + 2 + more)
+      throw InputError("@" + ph + "@ has too few words (see csd/stability_study.h).");
+    try {
+      a.dec = std::stoi(w[fixed + 1]);
+    } catch (const std::exception &) {
+      throw InputError("@" + ph + "@: " + w[fixed + 1] + " is not a number of decimals.");
+    }
+    a.w = w;
+    return a;
+  };
+  struct Set {
+    double mean = 0, sd = 0, sem = 0, min = 0, max = 0;
+    double err = 0; // the mean of the runs' errors (with_err)
+  };
+  auto set = [value](const std::string &ph, const std::string &column,
+                     const std::vector<std::string> &runs, bool with_err) {
+    Set s;
+    const double n = static_cast<double>(runs.size());
+    std::vector<double> v;
+    for (const auto &r : runs)
+      v.push_back(value(ph, r, column));
+    if (with_err)
+      for (const auto &r : runs)
+        s.err += value(ph, r, column + "_err") / n;
+    s.min = *std::min_element(v.begin(), v.end());
+    s.max = *std::max_element(v.begin(), v.end());
+    for (double x : v)
+      s.mean += x / n;
+    for (double x : v)
+      s.sd += (x - s.mean) * (x - s.mean) / (n - 1);
+    s.sd = std::sqrt(s.sd);
+    s.sem = s.sd / std::sqrt(n);
+    return s;
+  };
+  return {{"STAB",
+           [=](const std::string &arg) {
+             const Args a = words("STAB " + arg, arg, 1, 0);
+             return fmt::format("{:.{}f}", value("STAB " + arg, a.w[0], a.w[1]), a.dec);
+           }},
+          {"STAB_PM",
+           [=](const std::string &arg) {
+             const std::string ph = "STAB_PM " + arg;
+             const Args a = words(ph, arg, 1, 0);
+             return fmt::format("{:.{}f} +- {:.{}f}", value(ph, a.w[0], a.w[1]), a.dec,
+                                value(ph, a.w[0], a.w[1] + "_err"), a.dec);
+           }},
+          {"STAB_SET",
+           [=](const std::string &arg) {
+             const std::string ph = "STAB_SET " + arg;
+             const Args a = words(ph, arg, 1, 2);
+             const Set s = set(ph, a.w[1], {a.w.begin() + 3, a.w.end()}, a.w[0] == "sd_err");
+             const std::map<std::string, double> stat = {
+                 {"mean", s.mean}, {"sd", s.sd}, {"sem", s.sem}, {"min", s.min}, {"max", s.max}};
+             if (a.w[0] == "sd_err") return fmt::format("{:.1f}", s.sd / s.err);
+             const auto it = stat.find(a.w[0]);
+             if (it == stat.end())
+               throw InputError("@" + ph + "@: " + a.w[0] +
+                                " is not a statistic (mean, sd, sem, min, max or sd_err).");
+             return fmt::format("{:.{}f}", it->second, a.dec);
+           }},
+          {"STAB_VS", [=](const std::string &arg) {
+             const std::string ph = "STAB_VS " + arg;
+             const Args a = words(ph, arg, 1, 2);
+             const Set s = set(ph, a.w[1], {a.w.begin() + 3, a.w.end()}, false);
+             return fmt::format("{:+.{}f} +- {:.{}f}", value(ph, a.w[0], a.w[1]) - s.mean, a.dec,
+                                std::hypot(value(ph, a.w[0], a.w[1] + "_err"), s.sem), a.dec);
+           }}};
 }
 
 } // namespace csd

@@ -3,6 +3,9 @@
 // output intervals, with its contact parameters and its cost from the run's log.
 #pragma once
 
+#include "csd/report.h"
+#include "csd/table.h"
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -36,5 +39,21 @@ std::vector<std::string> stability_rows(const std::string &run_dir);
 // The table: the header, then the rows of each directory in turn; a directory without a series
 // yet is left out with a line on `log`.
 std::string stability_table(const std::vector<std::string> &run_dirs, std::ostream &log);
+
+// The output interval (time units) whose rows a report quotes: the study's finest.
+constexpr double kStudyTout = 0.05;
+
+// A report's numbers from the table (results.csv), of each run in its automatic window at
+// kStudyTout (COLUMN a column of the table, its error COLUMN_err; DEC decimals):
+//   @STAB RUN COLUMN DEC@                "0.339"
+//   @STAB_PM RUN COLUMN DEC@             "0.339 +- 0.018"
+//   @STAB_SET STAT COLUMN DEC RUN...@    over the runs: mean, sd (sample standard deviation),
+//                                        sem (sd / sqrt(n)), min, max or sd_err (sd over the
+//                                        mean error, always 1 decimal)
+//   @STAB_VS RUN COLUMN DEC RUN...@      RUN minus the mean of the others, with its error
+//                                        (RUN's error and the others' sem in quadrature):
+//                                        "-0.006 +- 0.020"
+// Throws InputError naming the placeholder for a run, column or statistic the table lacks.
+Renderers stability_renderers(const CsvTable &t);
 
 } // namespace csd

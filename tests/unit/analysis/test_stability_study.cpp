@@ -94,3 +94,47 @@ TEST(StabilityStudy, LogWithoutTheSceneLines) {
 }
 
 } // namespace
+
+// The report's placeholders on a table of three runs (and a row at another output interval, which
+// they must not read): values, a value with its error, statistics over runs computed here by
+// hand, one run against the others' mean, and the errors for a missing run or statistic.
+TEST(StabilityStudy, ReportPlaceholders) {
+  csd::CsvTable t;
+  t.path = "results.csv";
+  t.columns = {"run", "tout", "window", "csd_ratio", "csd_ratio_err"};
+  t.rows = {{"a", "0.05", "auto", "0.30", "0.02"},
+            {"b", "0.05", "auto", "0.34", "0.02"},
+            {"b", "0.1", "auto", "9", "9"},
+            {"c", "0.05", "auto", "0.35", "0.03"},
+            {"c", "0.05", "30", "7", "7"}};
+  t.lines = {2, 3, 4, 5, 6};
+  const auto r = csd::stability_renderers(t);
+  EXPECT_EQ(r.at("STAB")("b csd_ratio 3"), "0.340");
+  EXPECT_EQ(r.at("STAB_PM")("c csd_ratio 2"), "0.35 +- 0.03");
+  // a, b: mean 0.32, sd sqrt(2 x 0.02^2) = 0.028284, sem 0.02, mean error 0.02
+  EXPECT_EQ(r.at("STAB_SET")("mean csd_ratio 3 a b"), "0.320");
+  EXPECT_EQ(r.at("STAB_SET")("sd csd_ratio 4 a b"), "0.0283");
+  EXPECT_EQ(r.at("STAB_SET")("sem csd_ratio 3 a b"), "0.020");
+  EXPECT_EQ(r.at("STAB_SET")("min csd_ratio 2 a b c"), "0.30");
+  EXPECT_EQ(r.at("STAB_SET")("max csd_ratio 2 a b c"), "0.35");
+  EXPECT_EQ(r.at("STAB_SET")("sd_err csd_ratio 3 a b"), "1.4");
+  // c - 0.32 = +0.03, error hypot(0.03, 0.02) = 0.036
+  EXPECT_EQ(r.at("STAB_VS")("c csd_ratio 3 a b"), "+0.030 +- 0.036");
+  auto message = [&](const std::string &name, const std::string &arg) {
+    try {
+      r.at(name)(arg);
+    } catch (const csd::InputError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("STAB", "d csd_ratio 3"), "@STAB d csd_ratio 3@: results.csv has no run d in "
+                                              "the automatic window at output interval 0.05.");
+  EXPECT_EQ(message("STAB_SET", "median csd_ratio 3 a b"),
+            "@STAB_SET median csd_ratio 3 a b@: median is not a statistic (mean, sd, sem, min, "
+            "max or sd_err).");
+  EXPECT_EQ(message("STAB_SET", "mean csd_ratio 3 a"),
+            "@STAB_SET mean csd_ratio 3 a@ has too few words (see csd/stability_study.h).");
+  EXPECT_EQ(message("STAB", "a csd_ratio x"),
+            "@STAB a csd_ratio x@: x is not a number of decimals.");
+}
