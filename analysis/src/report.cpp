@@ -6,8 +6,11 @@
 #include <cctype>
 #include <fstream>
 #include <istream>
+#include <iterator>
 #include <ostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace csd {
 
@@ -89,6 +92,12 @@ void render_template_file(const std::string &path, const std::string &out_path,
   std::ofstream out(out_path);
   if (!(out << text.str()))
     throw InputError("the report " + out_path + " cannot be written: check the directory.");
+}
+
+/* ---------------------------------------------------------------------- */
+std::vector<std::string> placeholder_words(const std::string &arg) {
+  std::istringstream in(arg);
+  return {std::istream_iterator<std::string>(in), {}};
 }
 
 } // namespace csd

@@ -97,8 +97,7 @@ Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSele
     return f->second;
   };
   auto words = [](const std::string &arg, std::size_t n, const char *name) {
-    std::istringstream in(arg);
-    std::vector<std::string> w(std::istream_iterator<std::string>(in), {});
+    const auto w = placeholder_words(arg);
     if (w.size() != n) throw InputError(fmt::format("@{} {}@ needs {} words.", name, arg, n));
     return w;
   };
@@ -152,8 +151,7 @@ Renderers csd_renderers(const std::vector<RunRow> &runs, double g, const FitSele
 Renderers run_renderers(const std::vector<RunRow> &runs, double g, const FitSelection &sel) {
   constexpr double kTol = 0.05; // d: the grid's L are given to 0.1 d
   auto words = [](const std::string &name, const std::string &arg, std::size_t n) {
-    std::istringstream in(arg);
-    std::vector<std::string> w(std::istream_iterator<std::string>(in), {});
+    const auto w = placeholder_words(arg);
     if (w.size() != n)
       throw InputError(fmt::format("@{} {}@ needs {} words: a shape, W (d) and {}.", name, arg, n,
                                    n == 3 ? "L (d)" : "two bounds on L (d)"));

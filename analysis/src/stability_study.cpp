@@ -10,12 +10,11 @@
 #include "silo/contact.h"
 
 #include <fmt/format.h>
+#include <gsl/gsl_statistics_double.h>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iterator>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -194,8 +193,7 @@ Renderers stability_renderers(const CsvTable &t) {
   // the placeholder's words: `fixed` of them before DEC, then DEC, then at least `more` runs
   auto words = [](const std::string &ph, const std::string &arg, std::size_t fixed,
                   std::size_t more) {
-    std::istringstream in(arg);
-    std::vector<std::string> w(std::istream_iterator<std::string>(in), {});
+    const auto w = placeholder_words(arg);
     Args a;
     if (w.size() < fixed + 2 + more)
       throw InputError("@" + ph + "@ has too few words (see csd/stability_study.h).");
@@ -221,13 +219,9 @@ Renderers stability_renderers(const CsvTable &t) {
     if (with_err)
       for (const auto &r : runs)
         s.err += value(ph, r, column + "_err") / n;
-    s.min = *std::min_element(v.begin(), v.end());
-    s.max = *std::max_element(v.begin(), v.end());
-    for (double x : v)
-      s.mean += x / n;
-    for (double x : v)
-      s.sd += (x - s.mean) * (x - s.mean) / (n - 1);
-    s.sd = std::sqrt(s.sd);
+    gsl_stats_minmax(&s.min, &s.max, v.data(), 1, v.size());
+    s.mean = gsl_stats_mean(v.data(), 1, v.size());
+    s.sd = gsl_stats_sd_m(v.data(), 1, v.size(), s.mean);
     s.sem = s.sd / std::sqrt(n);
     return s;
   };

@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace csd {
 
@@ -23,8 +24,11 @@ using Renderers = std::map<std::string, Renderer>;
 void render_template(std::istream &in, std::ostream &out, const Renderers &renderers,
                      const std::string &name);
 
-// The same, reading the template from the file `path` and writing the report to `out_path`
-// (written whole once every placeholder is filled: a failure leaves no half report).
+// A placeholder's argument split at white space: the words every renderer reads.
+std::vector<std::string> placeholder_words(const std::string &arg);
+
+// The same as render_template, reading the template from the file `path` and writing the report to
+// `out_path` (written whole once every placeholder is filled: a failure leaves no half report).
 void render_template_file(const std::string &path, const std::string &out_path,
                           const Renderers &renderers);
 
