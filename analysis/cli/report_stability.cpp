@@ -45,7 +45,7 @@ std::string collision_table(const std::string &path) {
 }
 
 /* ---------------------------------------------------------------------- */
-// Every run of the study at the output interval csd::kStudyTout (results.csv): its contact
+// Every run of the study at its finest output interval (results.csv): its contact
 // parameters, Q and dF/dt with their errors (naive OLS in brackets), the analysed window and the
 // wall times.
 std::string runs_table(const csd::CsvTable &t) {
@@ -61,8 +61,9 @@ std::string runs_table(const csd::CsvTable &t) {
       "| run | window | kn | gamma_n | e (v = 1) | dt | t_c/dt (v = 1) | Q (naive) | dF/dt "
       "(naive) | \\|dF/dt\\|/(g Q_mass) | analysed | discharge t | fill wall s | discharge "
       "wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const double finest = csd::finest_tout(t);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (t.number(r, tout) != csd::kStudyTout) continue;
+    if (t.number(r, tout) != finest) continue;
     const auto n = [&](std::size_t col) { return t.number(r, col); };
     out += fmt::format("| {} | {} | {} | {:.4g} | {:.4f} | {:.3g} | {:.1f} | {:.3f} +- {:.3f} "
                        "({:.3f}) | {:.3f} +- {:.3f} ({:.3f}) | {:.3f} +- {:.3f} | {:.0f}-{:.0f} | "

@@ -13,6 +13,7 @@
 #include <gsl/gsl_statistics_double.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -174,17 +175,28 @@ std::string stability_table(const std::vector<std::string> &run_dirs, std::ostre
 }
 
 /* ---------------------------------------------------------------------- */
-// The rows of each run in its automatic window at kStudyTout, looked up by name.
+double finest_tout(const CsvTable &t) {
+  if (t.rows.empty()) throw ParseError(t.path, 0, "the stability table has no rows.");
+  const std::size_t tout = t.column("tout");
+  double finest = t.number(0, tout);
+  for (std::size_t r = 1; r < t.rows.size(); ++r)
+    finest = std::min(finest, t.number(r, tout));
+  return finest;
+}
+
+/* ---------------------------------------------------------------------- */
+// The rows of each run in its automatic window at the finest output interval, looked up by name.
 Renderers stability_renderers(const CsvTable &t) {
   const std::size_t run = t.column("run"), window = t.column("window"), tout = t.column("tout");
-  auto value = [t, run, window, tout](const std::string &ph, const std::string &name,
-                                      const std::string &column) {
+  const double finest = finest_tout(t);
+  auto value = [t, run, window, tout, finest](const std::string &ph, const std::string &name,
+                                              const std::string &column) {
     for (std::size_t r = 0; r < t.rows.size(); ++r)
-      if (t.rows[r][run] == name && t.rows[r][window] == "auto" && t.number(r, tout) == kStudyTout)
+      if (t.rows[r][run] == name && t.rows[r][window] == "auto" && t.number(r, tout) == finest)
         return t.number(r, t.column(column));
     throw InputError(fmt::format("@{}@: results.csv has no run {} in the automatic window at "
                                  "output interval {:g}.",
-                                 ph, name, kStudyTout));
+                                 ph, name, finest));
   };
   struct Args {
     std::vector<std::string> w;

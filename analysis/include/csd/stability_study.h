@@ -40,11 +40,13 @@ std::vector<std::string> stability_rows(const std::string &run_dir);
 // yet is left out with a line on `log`.
 std::string stability_table(const std::vector<std::string> &run_dirs, std::ostream &log);
 
-// The output interval (time units) whose rows a report quotes: the study's finest.
-constexpr double kStudyTout = 0.05;
+// The output interval (time units) whose rows a report quotes: the table's finest, the series'
+// own (docs/stability/run.sh's -var tout; the others are thinned from it). Throws ParseError for
+// a table without rows.
+double finest_tout(const CsvTable &t);
 
 // A report's numbers from the table (results.csv), of each run in its automatic window at
-// kStudyTout (COLUMN a column of the table, its error COLUMN_err; DEC decimals):
+// finest_tout (COLUMN a column of the table, its error COLUMN_err; DEC decimals):
 //   @STAB RUN COLUMN DEC@                "0.339"
 //   @STAB_PM RUN COLUMN DEC@             "0.339 +- 0.018"
 //   @STAB_SET STAT COLUMN DEC RUN...@    over the runs: mean, sd (sample standard deviation),
