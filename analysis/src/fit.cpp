@@ -134,6 +134,11 @@ Ols ols(const std::vector<double> &t, const std::vector<double> &y, std::size_t 
 // Phi(1): +-1 standard deviation of a normal variable holds 68.3 %.
 constexpr double kOneSigmaQuantile = 0.8413447460685429;
 
+// fit_ratio keeps the share of the load that follows the count only where its partial slope is
+// significant: shrunk as 1 - kShrink var / b^2 (kShrink = 1 is James-Stein; 4 keeps a slope
+// from 2 sigma, so that a share lost in the noise of a steady count is not taken for a response).
+constexpr double kShrink = 4.0;
+
 // The lag window shared by both estimators: Sokal's rule on |rho| (1 + 2 sum |rho(k)| in place
 // of tau), which does not stop at the first negative lobe of an oscillating or anticorrelated
 // noise, times four, with Bartlett weights (see bartlett_sum). tau keeps Sokal's rule on rho.
@@ -185,14 +190,15 @@ void set_error(LineFit &f, const LagWindow &lw, double v, std::size_t nz, double
 // nu = 3N/(2M) degrees of freedom: +-slope_err is a 68.3 % interval. On the synthetic
 // discharges of test_coverage.cpp this covers 65 % where Sokal's window on rho with the usual
 // bias covered 61 % (docs/analysis.md).
-void line_error(LineFit &f, const Ols &o) {
+// e are the residuals, o.e or (fit_ratio) another series' residuals on the same times.
+void line_error(LineFit &f, const Ols &o, const std::vector<double> &e) {
   const std::size_t n = o.f.n;
   std::vector<double> z(n), w2(n);
   for (std::size_t i = 0; i < n; ++i) {
-    z[i] = o.w[i] * o.e[i];
+    z[i] = o.w[i] * e[i];
     w2[i] = o.w[i] * o.w[i];
   }
-  const LagWindow lw = lag_window(o.e, n);
+  const LagWindow lw = lag_window(e, n);
   const std::size_t m = lw.summed;
   const auto cw = lag_sums(o.w), cw2 = lag_sums(w2);
   const double absorbed =
@@ -226,13 +232,14 @@ LineFit fit_line(const std::vector<double> &t, const std::vector<double> &y, std
     o.f.slope_err = 0;
     return o.f;
   }
-  line_error(o.f, o);
+  line_error(o.f, o, o.e);
   return o.f;
 }
 
-LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
-                  std::size_t end) {
-  Ols o = ols(t, y, begin, end);
+namespace {
+// fit_count's error on the OLS fit o of y[begin, end).
+void count_fit(Ols &o, const std::vector<double> &t, const std::vector<double> &y,
+               std::size_t begin) {
   const std::size_t n = o.f.n;
   // increments eps_j = dy_j - b dt_j and their weights v_j = sum_{i >= j} w_i: b - Q = sum v_j
   // eps_j
@@ -244,7 +251,71 @@ LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, st
     z[j - 1] = tail * eps[j - 1];
   }
   count_error(o.f, z, eps);
+}
+} // namespace
+
+LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
+                  std::size_t end) {
+  Ols o = ols(t, y, begin, end);
+  count_fit(o, t, y, begin);
   return o.f;
+}
+
+RatioFit fit_ratio(const std::vector<double> &t, const std::vector<double> &y,
+                   const std::vector<double> &c, std::size_t begin, std::size_t end) {
+  Ols oy = ols(t, y, begin, end), oc = ols(t, c, begin, end);
+  count_fit(oc, t, c, begin);
+  const double bc = oc.f.slope;
+  if (!(std::fabs(bc) > 0))
+    throw AnalysisError(
+        "The count does not change over the fit window; the load's rate per "
+        "grain out (C_SD) needs grains to leave. Check the window (--tmin/--tmax).");
+  RatioFit r;
+  r.ratio = oy.f.slope / bc;
+  // the partial slope of the load's residuals on the count's (both orthogonal to 1 and t)
+  double es = 0, ss = 0;
+  for (std::size_t i = 0; i < oy.f.n; ++i) {
+    es += oy.e[i] * oc.e[i];
+    ss += oc.e[i] * oc.e[i];
+  }
+  const double bs = ss > 0 ? es / ss : 0.0;
+  r.follow = r.ratio != 0 ? bs / r.ratio : 0.0;
+  // b_s's own noise (the load's noise along the count's few slow deviations): the HAC sum of
+  // its terms s_i u_i / Sss, u = e - b_s s
+  double var_bs = 0;
+  if (ss > 0) {
+    std::vector<double> u(oy.f.n), z(oy.f.n);
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      u[i] = oy.e[i] - bs * oc.e[i];
+      z[i] = oc.e[i] / ss * u[i];
+    }
+    var_bs = bartlett_sum(lag_sums(z), lag_window(u, u.size()).summed);
+  }
+  // the share followed: shrunk by its significance, then between none and all of the deviations
+  // (a partial slope outside that range is the noise of a few slow deviations, not a response)
+  const double shrink = bs != 0 ? std::max(0.0, 1 - kShrink * var_bs / (bs * bs)) : 0.0;
+  const double f = std::clamp(shrink * r.follow, 0.0, 1.0);
+  // the load's part: fit_line's error of what the load does besides following the count
+  std::vector<double> d(oy.f.n);
+  double dd = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    d[i] = oy.e[i] - f * r.ratio * oc.e[i];
+    dd += d[i] * d[i];
+  }
+  LineFit fd = oy.f;
+  fd.slope_err = 0;
+  if (dd > 0) {
+    fd.slope_err_ols = std::sqrt(dd / (static_cast<double>(d.size()) - 2) / oy.sxx);
+    line_error(fd, oy, d);
+  }
+  // the count's part: its error for the share not followed
+  const double share = (1 - f) * r.ratio * oc.f.slope_err;
+  r.ratio_err = std::hypot(fd.slope_err, share) / std::fabs(bc);
+  r.reliable = fd.reliable && oc.f.reliable;
+  if (!std::isfinite(r.ratio) || !std::isfinite(r.ratio_err))
+    throw AnalysisError("The load-per-grain ratio over the fit window is not finite; the values "
+                        "in the file are too large for a line fit: check the columns.");
+  return r;
 }
 
 double batch_rate_err(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,

@@ -138,11 +138,14 @@ const PackingScatter *find_packing(const PackingTable &table, const std::string 
 }
 
 /* ---------------------------------------------------------------------- */
-// Widens Q_err and dFdt_err by the shape's packing sd.
+// Widens Q_err, dFdt_err and csd_rel_err by the shape's packing sd.
 RunRow with_packing(RunRow r, const PackingTable &table) {
   if (const PackingScatter *p = find_packing(table, r.meta.shape)) {
     r.Q_err = std::hypot(r.Q_err, p->Q.value * r.Q);
     if (r.has_force) r.dFdt_err = std::hypot(r.dFdt_err, p->dFdt.value * r.dFdt);
+    const PackingScatter *pc = p->csd.runs > 0 ? p : find_packing(table, kAllShapes);
+    if (std::isfinite(r.csd_rel_err) && pc)
+      r.csd_rel_err = std::hypot(r.csd_rel_err, pc->csd.value);
   }
   return r;
 }
@@ -159,6 +162,9 @@ namespace {
 const char *const kPackingColumns[] = {"shape",    "scenes",      "runs",
                                        "q_rel",    "q_rel_lo",    "q_rel_hi",
                                        "dfdt_rel", "dfdt_rel_lo", "dfdt_rel_hi"};
+// added later: a table written before them has no C_SD packing sd (0, of no run)
+const char *const kPackingCsdColumns[] = {"csd_scenes", "csd_runs", "csd_rel", "csd_rel_lo",
+                                          "csd_rel_hi"};
 } // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -167,24 +173,29 @@ void write_packing_csv(std::ostream &os, const PackingTable &table) {
   std::string head;
   for (const char *c : kPackingColumns)
     head += (head.empty() ? "" : ",") + std::string(c);
+  for (const char *c : kPackingCsdColumns)
+    head += "," + std::string(c);
   os << head << "\n";
   for (const auto &p : table)
-    os << fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", p.shape,
-                      p.dFdt.scenes, p.dFdt.runs, p.Q.value, p.Q.lo, p.Q.hi, p.dFdt.value,
-                      p.dFdt.lo, p.dFdt.hi);
+    os << fmt::format(
+        "{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{},{:.6g},{:.6g},{:.6g}\n", p.shape,
+        p.dFdt.scenes, p.dFdt.runs, p.Q.value, p.Q.lo, p.Q.hi, p.dFdt.value, p.dFdt.lo, p.dFdt.hi,
+        p.csd.scenes, p.csd.runs, p.csd.value, p.csd.lo, p.csd.hi);
 }
 
 /* ---------------------------------------------------------------------- */
 // The same as a Markdown table, in per cent.
 void write_packing_markdown(std::ostream &os, const PackingTable &table) {
-  os << "| shape | scenes | runs | Q packing sd (%) | dF/dt packing sd (%) |\n"
-        "|---|---|---|---|---|\n";
+  os << "| shape | scenes | runs | Q packing sd (%) | dF/dt packing sd (%) | C_SD packing sd (%) "
+        "| C_SD scenes/runs |\n"
+        "|---|---|---|---|---|---|---|\n";
   auto pct = [](const RelativeScatter &s) {
     return fmt::format("{:.1f} [{:.1f}, {:.1f}]", 100 * s.value, 100 * s.lo, 100 * s.hi);
   };
   for (const auto &p : table)
-    os << fmt::format("| {} | {} | {} | {} | {} |\n", p.shape, p.dFdt.scenes, p.dFdt.runs, pct(p.Q),
-                      pct(p.dFdt));
+    os << fmt::format("| {} | {} | {} | {} | {} | {} | {}/{} |\n", p.shape, p.dFdt.scenes,
+                      p.dFdt.runs, pct(p.Q), pct(p.dFdt), p.csd.runs ? pct(p.csd) : "-",
+                      p.csd.scenes, p.csd.runs);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -194,6 +205,14 @@ PackingTable read_packing_csv(const std::string &path) {
   std::vector<std::size_t> col;
   for (const char *c : kPackingColumns)
     col.push_back(t.column(c));
+  std::vector<std::size_t> csd_col;
+  for (const char *c : kPackingCsdColumns)
+    if (const auto it = std::find(t.columns.begin(), t.columns.end(), c); it != t.columns.end())
+      csd_col.push_back(static_cast<std::size_t>(it - t.columns.begin()));
+  if (!csd_col.empty() && csd_col.size() != std::size(kPackingCsdColumns))
+    throw ParseError(path, 1,
+                     "the table has some of the C_SD packing columns (csd_scenes, csd_runs, "
+                     "csd_rel, csd_rel_lo, csd_rel_hi) but not all; write it with csd packing.");
   PackingTable out;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     PackingScatter p;
@@ -202,7 +221,11 @@ PackingTable read_packing_csv(const std::string &path) {
     const auto scenes = static_cast<std::size_t>(n(1)), runs = static_cast<std::size_t>(n(2));
     p.Q = {n(3), n(4), n(5), scenes, runs};
     p.dFdt = {n(6), n(7), n(8), scenes, runs};
-    for (double f : {p.Q.value, p.dFdt.value})
+    if (!csd_col.empty()) {
+      const auto m = [&](std::size_t j) { return t.number(i, csd_col[j]); };
+      p.csd = {m(2), m(3), m(4), static_cast<std::size_t>(m(0)), static_cast<std::size_t>(m(1))};
+    }
+    for (double f : {p.Q.value, p.dFdt.value, p.csd.value})
       if (!(f >= 0 && f <= kMaxRelativeScatter))
         throw ParseError(path, t.lines[i],
                          fmt::format("the packing sd {} of shape {} is not in [0, {}]; write the "

@@ -56,6 +56,7 @@ Spread spread(const std::vector<double> &values, const std::vector<double> &erro
 RunCsd run_csd(const RunRow &r, double g) {
   const double q = g * r.Q_mass();
   const double c = std::fabs(r.dFdt) / q;
+  if (std::isfinite(r.csd_rel_err)) return {c, c * r.csd_rel_err};
   // the noise errors: a non-steady discharge's slow change moves both rates together
   const double rel_f = r.dFdt_err_noise() / std::fabs(r.dFdt),
                rel_q = r.Q_mass_err_noise() / r.Q_mass();
@@ -98,20 +99,35 @@ ReplicaSample sample(const SceneRuns &s, bool dfdt) {
   return x;
 }
 
-// The packing sd of Q and dF/dt over the scenes `use` selects; both 0 when it selects none.
+// The C_SD values of a scene's runs that have csd_rel_err, with their errors.
+ReplicaSample csd_sample(const SceneRuns &s) {
+  ReplicaSample x;
+  for (const RunRow *r : s.runs)
+    if (std::isfinite(r->csd_rel_err)) {
+      const RunCsd c = run_csd(*r);
+      x.values.push_back(c.csd);
+      x.errors.push_back(c.err);
+    }
+  return x;
+}
+
+// The packing sd of Q, dF/dt and C_SD over the scenes `use` selects; 0 when it selects none (for
+// C_SD: no scene with two runs that have csd_rel_err).
 PackingScatter packing_of(const std::vector<SceneRuns> &scenes, const std::string &shape,
                           const std::function<bool(std::size_t)> &use) {
-  std::vector<ReplicaSample> q, f;
+  std::vector<ReplicaSample> q, f, c;
   for (std::size_t k = 0; k < scenes.size(); ++k)
     if (use(k)) {
       q.push_back(sample(scenes[k], false));
       f.push_back(sample(scenes[k], true));
+      if (auto x = csd_sample(scenes[k]); x.values.size() >= 2) c.push_back(std::move(x));
     }
   PackingScatter p;
   p.shape = shape;
   if (q.empty()) return p;
   p.Q = fit_relative_scatter(q);
   p.dFdt = fit_relative_scatter(f);
+  if (!c.empty()) p.csd = fit_relative_scatter(c);
   return p;
 }
 } // namespace
@@ -155,6 +171,7 @@ std::vector<ReplicaSet> replica_sets(const std::vector<RunRow> &runs, double g,
     })};
     set.Q_pack = pack[0].Q.value;
     set.dFdt_pack = pack[0].dFdt.value;
+    set.csd_pack = pack[0].csd.value;
     std::vector<double> q, qe, qe_run, f, fe, fe_run, c, ce, ce_run, drift;
     for (const RunRow *r : sc.runs) {
       set.sources.push_back(r->source);
@@ -251,34 +268,34 @@ void write_replicas_csv(std::ostream &os, const std::vector<ReplicaSet> &sets) {
   os << "shape,W,L,runs,csd_mean,csd_sd,err_median,pull_sd,pull_sd_err,excess_sd,q_mean,q_sd,"
         "q_err_median,q_pull_sd,q_excess_sd,dfdt_mean,dfdt_sd,dfdt_err_median,dfdt_pull_sd,"
         "dfdt_excess_sd,q_drift,q_drift_err,pull_sd_run,q_pull_sd_run,dfdt_pull_sd_run,q_pack_rel,"
-        "dfdt_pack_rel\n";
+        "dfdt_pack_rel,csd_pack_rel\n";
   for (const auto &s : sets)
     os << fmt::format("{},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
                       "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                      "{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.6g},{:.6g}\n",
+                      "{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.6g},{:.6g},{:.6g}\n",
                       s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median,
                       s.csd.pull_sd, s.csd.pull_sd_err, s.csd.excess_sd, s.Q.mean, s.Q.sd,
                       s.Q.err_median, s.Q.pull_sd, s.Q.excess_sd, s.dFdt.mean, s.dFdt.sd,
                       s.dFdt.err_median, s.dFdt.pull_sd, s.dFdt.excess_sd, cell(s.Q_drift),
                       cell(s.Q_drift_err), s.csd_run.pull_sd, s.Q_run.pull_sd, s.dFdt_run.pull_sd,
-                      s.Q_pack, s.dFdt_pack);
+                      s.Q_pack, s.dFdt_pack, s.csd_pack);
 }
 
 /* ---------------------------------------------------------------------- */
 // One Markdown row per replica set, then the pulls pooled over them.
 void write_replicas_markdown(std::ostream &os, const std::vector<ReplicaSet> &sets) {
   os << "| shape | W | L | runs | C_SD mean | sd | median error | pull sd | pull sd, run errors "
-        "| Q pull sd | dF/dt pull sd | dF/dt pull sd, run errors | packing sd Q, dF/dt (%) | Q "
-        "drift |\n"
+        "| Q pull sd | dF/dt pull sd | dF/dt pull sd, run errors | packing sd Q, dF/dt, C_SD (%) "
+        "| Q drift |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &s : sets)
     os << fmt::format(
         "| {} | {:g} | {:g} | {} | {:.4f} | {:.4f} | {:.4f} | {:.2f} +- {:.2f} | "
-        "{:.2f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} | {:.2f} | {:.1f}, {:.1f} | "
+        "{:.2f} | {:.2f} +- {:.2f} | {:.2f} +- {:.2f} | {:.2f} | {:.1f}, {:.1f}, {:.1f} | "
         "{} |\n",
         s.shape, s.W, s.L, s.csd.n, s.csd.mean, s.csd.sd, s.csd.err_median, s.csd.pull_sd,
         s.csd.pull_sd_err, s.csd_run.pull_sd, s.Q.pull_sd, s.Q.pull_sd_err, s.dFdt.pull_sd,
-        s.dFdt.pull_sd_err, s.dFdt_run.pull_sd, 100 * s.Q_pack, 100 * s.dFdt_pack,
+        s.dFdt.pull_sd_err, s.dFdt_run.pull_sd, 100 * s.Q_pack, 100 * s.dFdt_pack, 100 * s.csd_pack,
         std::isfinite(s.Q_drift) ? fmt::format("{:+.2f} +- {:.2f}", s.Q_drift, s.Q_drift_err)
                                  : "-");
   for (const bool run : {false, true}) {

@@ -133,6 +133,10 @@ RunRow to_row(const RunResult &r) {
     row.dFdt_err_ols = r.force.slope_err_ols;
     row.r_F = r.force.r;
     row.tau_F = r.force.tau_int;
+    if (r.load_per_grain.ratio != 0) {
+      row.csd_rel_err = std::fabs(r.load_per_grain.ratio_err / r.load_per_grain.ratio);
+      row.load_follow = r.load_per_grain.follow;
+    }
   }
   row.Q_drift = r.Q_drift;
   row.Q_drift_err = r.Q_drift_err;
@@ -181,7 +185,10 @@ RunResult analyse_span(const Series &s, const Window &w, const RunMeta &meta) {
                            " rows, and n and tau_F count these points (docs/analysis.md, "
                            "\"Large files\")";
   r.flow = fit_count(s.t, s.grains, w.begin, w.end);
-  if (s.has_force) r.force = fit_line(s.t, s.F, w.begin, w.end);
+  if (s.has_force) {
+    r.force = fit_line(s.t, s.F, w.begin, w.end);
+    if (r.flow.slope != 0) r.load_per_grain = fit_ratio(s.t, s.F, s.grains, w.begin, w.end);
+  }
   rate_drift(s, w, r);
   // Values near the double range overflow in the sums: a clear error, never inf or NaN results.
   for (const LineFit *f : {&r.flow, &r.force})

@@ -98,20 +98,21 @@ std::string fmt(double v, int prec = 6) {
   return o.str();
 }
 
-// The columns of `csd run --csv`; ngrains, Q_drift, Q_drift_err, rate_slow and the scene's size
-// (box_w, grain_d, dispersity) last (added later),
+// The columns of `csd run --csv`; ngrains, Q_drift, Q_drift_err, rate_slow, the scene's size
+// (box_w, grain_d, dispersity), csd_rel_err and load_follow last (added later),
 // so that scripts reading the table by column number keep working.
-const char *kRunColumns[] = {"source",      "shape",     "W",
-                             "L",           "seed",      "tmin",
-                             "tmax",        "n",         "mass_per_grain",
-                             "Q",           "Q_err",     "Q_err_ols",
-                             "r_M",         "Q_mass",    "Q_mass_err",
-                             "dFdt",        "dFdt_err",  "dFdt_err_ols",
-                             "r_F",         "tau_F",     "has_force",
-                             "reliable",    "clogged",   "start_reason",
-                             "end_reason",  "ngrains",   "Q_drift",
-                             "Q_drift_err", "rate_slow", "box_w",
-                             "grain_d",     "dispersity"};
+const char *kRunColumns[] = {"source",      "shape",      "W",
+                             "L",           "seed",       "tmin",
+                             "tmax",        "n",          "mass_per_grain",
+                             "Q",           "Q_err",      "Q_err_ols",
+                             "r_M",         "Q_mass",     "Q_mass_err",
+                             "dFdt",        "dFdt_err",   "dFdt_err_ols",
+                             "r_F",         "tau_F",      "has_force",
+                             "reliable",    "clogged",    "start_reason",
+                             "end_reason",  "ngrains",    "Q_drift",
+                             "Q_drift_err", "rate_slow",  "box_w",
+                             "grain_d",     "dispersity", "csd_rel_err",
+                             "load_follow"};
 
 // An integer field (seed, ngrains, n) of a run record, 0 when absent; a JSON number of any kind
 // is read as a double first, since converting one beyond the integer's range would be undefined.
@@ -156,6 +157,8 @@ RunRow row_from_json(const json &j, const std::string &path) {
       r.dFdt_err_ols = j.value("dFdt_err_ols", 0.0);
       r.r_F = j.value("r_F", 0.0);
       r.tau_F = j.value("tau_F", 1.0);
+      r.csd_rel_err = j.value("csd_rel_err", std::nan(""));
+      r.load_follow = j.value("load_follow", std::nan(""));
     }
     r.Q_drift = j.value("Q_drift", std::nan(""));
     r.Q_drift_err = j.value("Q_drift_err", std::nan(""));
@@ -221,6 +224,10 @@ json run_json(const RunRow &r, const Units &u) {
     j["dFdt_err_ols"] = r.dFdt_err_ols * u.force() / tt;
     j["r_F"] = r.r_F;
     j["tau_F"] = r.tau_F;
+    if (std::isfinite(r.csd_rel_err)) { // absent: a table written before it
+      j["csd_rel_err"] = r.csd_rel_err;
+      j["load_follow"] = r.load_follow;
+    }
   }
   if (std::isfinite(r.Q_drift)) { // absent: unknown (a table written before it)
     j["Q_drift"] = r.Q_drift;
@@ -253,9 +260,10 @@ void write_runs_csv(std::ostream &os, const std::vector<RunRow> &rows, const Uni
     const std::string name = c;
     const bool unit = name != "source" && name != "shape" && name != "seed" && name != "ngrains" &&
                       name.rfind("Q_drift", 0) != 0 && name != "rate_slow" &&
-                      name != "dispersity" && name != "n" && name.rfind("r_", 0) != 0 &&
-                      name != "tau_F" && name != "has_force" && name != "reliable" &&
-                      name != "clogged" && name.find("reason") == std::string::npos;
+                      name != "csd_rel_err" && name != "load_follow" && name != "dispersity" &&
+                      name != "n" && name.rfind("r_", 0) != 0 && name != "tau_F" &&
+                      name != "has_force" && name != "reliable" && name != "clogged" &&
+                      name.find("reason") == std::string::npos;
     os << (first ? "" : ",") << name << (u.si && unit ? "_SI" : "");
     first = false;
   }

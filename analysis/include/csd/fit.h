@@ -60,6 +60,33 @@ inline LineFit fit_line(const std::vector<double> &t, const std::vector<double> 
 LineFit fit_count(const std::vector<double> &t, const std::vector<double> &y, std::size_t begin,
                   std::size_t end);
 
+// The ratio b_y / b_c of the OLS slopes of a series y (the load) and of a cumulative series c
+// (the count) against t, over [begin, end): C_SD's |dF/dt| / Q up to g and the grain mass. Its
+// error is not that of two independent slopes where the load follows the mass that leaves: then
+// the ratio cancels what the two share (in a discharge that slows, the same curvature in both,
+// which inflates fit_line's error of the load; bar10 at W = 6 d, L = 7.9 d). So y's residuals e
+// about their line are regressed on c's residuals s about its line; the partial slope b_s, as a
+// share `follow` = b_s / ratio of the ratio, is kept where it is significant (shrunk by its
+// own HAC variance, kShrink in fit.cpp) and clamped to [0, 1] (none to all of the deviations
+// followed). The load's part of the error is fit_line's HAC error of e - follow ratio s (what the
+// load does besides following the count), the count's is fit_count's error times the share not
+// followed, (1 - follow) ratio; the two in quadrature over b_c. With follow 0 this is the
+// quadrature of the two slopes' errors; with follow 1 the count's noise cancels. Tested on
+// synthetic loads that follow the mean flow, a steady count or a slowing count
+// (tests/unit/analysis/test_fit.cpp, RatioCoverage): the 1-sigma interval covers the true ratio
+// in 64 %, 86 % (the steady count's share mostly shrunk away: conservative) and 66 %, where the
+// independent errors cover 65 %, 99.8 % and 100 %.
+struct RatioFit {
+  double ratio = 0;     // b_y / b_c, unit of y per unit of c
+  double ratio_err = 0; // 1-sigma error of ratio, same unit
+  double follow = 0;    // b_s / ratio (dimensionless, unshrunk): 1 when y follows c's deviations
+  bool reliable = true; // both slopes' errors rest on kMinCorrelationTimes correlation times
+};
+
+// Throws AnalysisError as fit_line does, and for a count whose slope is 0.
+RatioFit fit_ratio(const std::vector<double> &t, const std::vector<double> &y,
+                   const std::vector<double> &c, std::size_t begin, std::size_t end);
+
 // The error of the mean rate of a cumulative series y over [begin, end) from batch means: the
 // window cut into `batches` consecutive pieces of (nearly) equal length, the rate of each
 // (its increment over its span), and the spread of those rates over sqrt(batches), widened by

@@ -43,8 +43,9 @@ struct Spread {
 // not positive and finite.
 Spread spread(const std::vector<double> &values, const std::vector<double> &errors);
 
-// One run's C_SD = |dF/dt| / (g Q_mass) and its error, the errors of dF/dt and Q combined
-// (independent: the load and the count are separate measurements of the run).
+// One run's C_SD = |dF/dt| / (g Q_mass) and its error: RunRow::csd_rel_err (fit_ratio's,
+// which holds what the load and the count share) where the row has it; else, for tables
+// written before it, the noise errors of dF/dt and Q combined as if independent.
 struct RunCsd {
   double csd = 0, err = 0; // dimensionless
 };
@@ -61,9 +62,9 @@ struct ReplicaSet {
   Spread csd;  // dimensionless
   // with the errors csd run quotes (the run's own noise)
   Spread Q_run, dFdt_run, csd_run;
-  // the relative packing sds of Q and dF/dt used for the totals (dimensionless), from the
+  // the relative packing sds of Q, dF/dt and C_SD used for the totals (dimensionless), from the
   // shape's other scenes, or from every other scene when the shape has no other
-  double Q_pack = 0, dFdt_pack = 0;
+  double Q_pack = 0, dFdt_pack = 0, csd_pack = 0;
   // mean Q_drift of the replicas and its error (their sd / sqrt(n)), dimensionless; NaN when a
   // replica's is unknown (a table written before it). Far from 0, the discharge is not steady:
   // Q then depends on where the window ends, and its pull sd on the windows' spread.

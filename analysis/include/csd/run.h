@@ -44,6 +44,9 @@ struct RunResult {
   double mass_per_grain = kGrainMass; // rho d^3
   LineFit flow;                       // grains vs t: slope = Q in grains per time unit
   LineFit force; // F vs t: slope = dF/dt in force per time unit (n = 0 without a force column)
+  // dF/dt over Q (force per grain) with the error of that ratio, which holds what the load and
+  // the count share (fit_ratio): C_SD's error; zero without a force column or when no grain left
+  RatioFit load_per_grain;
   bool has_force = true;
   // relative change of the outflow rate from the window's start to its end (dimensionless,
   // negative when the flow slows; 0 in a steady discharge) and its error; NaN for a window of
@@ -75,6 +78,9 @@ struct RunRow {
   // RunResult::rate_slow (dimensionless), part of Q_err and dFdt_err; NaN (an empty cell) in
   // tables written before it, whose errors hold none
   double rate_slow = std::nan("");
+  // RunResult::load_per_grain: C_SD's relative error and RatioFit::follow (both dimensionless);
+  // NaN (an empty cell) without a force and in tables written before them
+  double csd_rel_err = std::nan(""), load_follow = std::nan("");
   bool has_force = true, reliable = true, clogged = false;
   std::string start_reason, end_reason;
   std::string diagnostic; // Window::diagnostic; not in the CSV table

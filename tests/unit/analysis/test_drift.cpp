@@ -102,7 +102,15 @@ TEST(Drift, SlowErrorWidensTheRatesNotCsd) {
   EXPECT_EQ(row.rate_slow, r.rate_slow);
   EXPECT_NEAR(row.dFdt_err_noise(), noise_f, 1e-12);
   EXPECT_NEAR(row.Q_mass_err_noise(), noise_q * s.mass_per_grain, 1e-12);
+  // the load follows every grain out: the ratio is exact (fit_ratio), C_SD's error round-off
+  EXPECT_NEAR(row.load_follow, 1.0, 1e-9);
   const csd::RunCsd c = csd::run_csd(row);
   EXPECT_NEAR(c.csd, 0.3, 1e-9);
-  EXPECT_NEAR(c.err, 0.3 * std::hypot(noise_f / (0.3 * 9 * s.mass_per_grain), noise_q / 9), 1e-9);
+  EXPECT_LT(c.err, 1e-9);
+  // a row without csd_rel_err (an older table): the noise errors of both rates in quadrature
+  csd::RunRow old = row;
+  old.csd_rel_err = old.load_follow = std::nan("");
+  const csd::RunCsd co = csd::run_csd(old);
+  EXPECT_NEAR(co.csd, 0.3, 1e-9);
+  EXPECT_NEAR(co.err, 0.3 * std::hypot(noise_f / (0.3 * 9 * s.mass_per_grain), noise_q / 9), 1e-9);
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace {
@@ -200,3 +201,96 @@ TEST(Fit, EvenCountIsAnExactLine) {
 }
 
 } // namespace
+
+// A load F = 30 - k x + noise over a Poisson count at 10 grains per time unit, or slowing from
+// 12 to 6 grains per time unit over the window (as the flow past a low obstacle does), with x the
+// mean flow's count (the load follows the time only) or the count itself (the load follows every
+// grain out); the noise AR(1) with phi 0.9 and innovations of sd 8, which make the load's slope
+// error about the count's times k: the harder case, where neither error is negligible (in the
+// silo's runs the count's is the smaller). 400 time units sampled every 0.1: ~200 correlation
+// times, where fit_line's own error holds its 68 % (Ar1Coverage).
+enum class Load { FollowsMeanFlow, FollowsCount, SlowingFollowsCount };
+const char *const load_names[] = {"FollowsMeanFlow", "FollowsCount", "SlowingFollowsCount"};
+
+class RatioCoverage : public ::testing::TestWithParam<Load> {};
+
+// Over 1000 seeds fit_ratio's 1-sigma interval must cover the true ratio -k in 68.3 % +- 5 %
+// (binomial scatter 1.5 %, and the slope errors' own small-sample bias), except where the load
+// follows a steady count: there the share that follows is measured on the count's few slow
+// deviations and mostly shrunk away (kept from 2 sigma), so the error leans to the independent
+// one's, and the coverage must lie from 63.3 % to 88 % (measured: 86 %). The two slope errors
+// combined in quadrature, as if independent, cover the ratio in far more of the seeds where the
+// load follows the count (above 95 %), and for the slowing flow's curvature in nearly all (above 99
+// %).
+TEST_P(RatioCoverage, OneSigmaCoversTrueRatio) {
+  const std::size_t n = 4000;
+  const double dt = 0.1, k = 0.2;
+  const auto t = ramp(n, dt);
+  std::mt19937_64 rng(29 + static_cast<unsigned long>(GetParam()));
+  const int seeds = 1000;
+  int covered = 0, covered_quad = 0;
+  std::vector<double> follow;
+  for (int s = 0; s < seeds; ++s) {
+    std::vector<double> m(n), y(n);
+    double c = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double rate =
+          GetParam() == Load::SlowingFollowsCount ? 12.0 - 6.0 * double(i) / double(n) : 10.0;
+      c += std::poisson_distribution<int>(rate * dt)(rng);
+      m[i] = c;
+    }
+    const auto u = ar1(n, 0.9, rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = GetParam() == Load::FollowsMeanFlow ? 10.0 * t[i] : m[i];
+      y[i] = 30.0 - k * x + 8.0 * u[i];
+    }
+    const auto r = csd::fit_ratio(t, y, m, 0, n);
+    const auto fy = csd::fit_line(t, y), fm = csd::fit_count(t, m, 0, n);
+    EXPECT_NEAR(r.ratio, fy.slope / fm.slope, 1e-12 * std::fabs(r.ratio));
+    const double quad =
+        std::fabs(r.ratio) * std::hypot(fy.slope_err / fy.slope, fm.slope_err / fm.slope);
+    covered += std::fabs(r.ratio + k) < r.ratio_err;
+    covered_quad += std::fabs(r.ratio + k) < quad;
+    follow.push_back(r.follow);
+  }
+  const double cov = double(covered) / seeds, cov_quad = double(covered_quad) / seeds;
+  std::printf("[coverage] ratio, %s: fit_ratio %d of %d, quadrature %d\n",
+              load_names[static_cast<int>(GetParam())], covered, seeds, covered_quad);
+  if (GetParam() == Load::FollowsCount) {
+    EXPECT_GT(cov, 0.633) << "quadrature " << cov_quad;
+    EXPECT_LT(cov, 0.88) << "quadrature " << cov_quad;
+  } else {
+    EXPECT_NEAR(cov, 0.683, 0.05) << "quadrature " << cov_quad;
+  }
+  // the measured share that follows: its mean within 3 standard errors of the truth
+  double mean = 0, var = 0;
+  for (double f : follow)
+    mean += f / seeds;
+  for (double f : follow)
+    var += (f - mean) * (f - mean) / (seeds - 1);
+  const double truth = GetParam() == Load::FollowsMeanFlow ? 0.0 : 1.0;
+  EXPECT_NEAR(mean, truth, 3 * std::sqrt(var / seeds));
+  if (GetParam() != Load::FollowsMeanFlow) {
+    EXPECT_GT(cov_quad, GetParam() == Load::SlowingFollowsCount ? 0.99 : 0.95) << cov;
+  }
+}
+
+std::string load_name(const ::testing::TestParamInfo<Load> &i) {
+  return load_names[static_cast<int>(i.param)];
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, RatioCoverage,
+                         ::testing::Values(Load::FollowsMeanFlow, Load::FollowsCount,
+                                           Load::SlowingFollowsCount),
+                         load_name);
+
+TEST(Fit, RatioOfAConstantCountSaysSo) {
+  const auto t = ramp(50, 0.1);
+  const std::vector<double> m(50, 7.0), y(t);
+  try {
+    csd::fit_ratio(t, y, m, 0, t.size());
+    FAIL() << "a count that does not change must be refused";
+  } catch (const csd::AnalysisError &e) {
+    EXPECT_NE(std::string(e.what()).find("count does not change"), std::string::npos) << e.what();
+  }
+}

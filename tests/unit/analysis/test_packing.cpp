@@ -101,23 +101,32 @@ TEST(Packing, BadInputsAreRefused) {
 TEST(Packing, WidensTheRunErrors) {
   csd::RunRow r;
   r.meta.shape = "circle";
-  r.Q = 10, r.Q_err = 0.3, r.dFdt = -2, r.dFdt_err = 0.15;
-  const csd::PackingTable t{{"circle", {0.04, 0, 0.1}, {0.1, 0.05, 0.2}},
-                            {csd::kAllShapes, {0, 0, 0.1}, {0.05, 0, 0.1}}};
+  r.Q = 10, r.Q_err = 0.3, r.dFdt = -2, r.dFdt_err = 0.15, r.csd_rel_err = 0.03;
+  const csd::PackingTable t{
+      {"circle", {0.04, 0, 0.1}, {0.1, 0.05, 0.2}, {0.04, 0, 0.1, 2, 6}},
+      {"bar10", {0.04, 0, 0.1}, {0.1, 0.05, 0.2}, {}},
+      {csd::kAllShapes, {0, 0, 0.1}, {0.05, 0, 0.1}, {0.08, 0.06, 0.1, 4, 12}}};
   const auto c = csd::with_packing(r, t);
-  EXPECT_DOUBLE_EQ(c.Q_err, 0.5);     // hypot(0.3, 0.4)
-  EXPECT_DOUBLE_EQ(c.dFdt_err, 0.25); // hypot(0.15, 0.2)
+  EXPECT_DOUBLE_EQ(c.Q_err, 0.5);        // hypot(0.3, 0.4)
+  EXPECT_DOUBLE_EQ(c.dFdt_err, 0.25);    // hypot(0.15, 0.2)
+  EXPECT_DOUBLE_EQ(c.csd_rel_err, 0.05); // hypot(0.03, 0.04)
+  r.meta.shape = "bar10";                // no run for C_SD's sd: the estimate over all shapes
+  EXPECT_DOUBLE_EQ(csd::with_packing(r, t).csd_rel_err, std::hypot(0.03, 0.08));
   r.meta.shape = "triangle";
   const auto tr = csd::with_packing(r, t);
   EXPECT_DOUBLE_EQ(tr.Q_err, 0.3);
   EXPECT_DOUBLE_EQ(tr.dFdt_err, std::hypot(0.15, 0.1));
+  EXPECT_DOUBLE_EQ(tr.csd_rel_err, std::hypot(0.03, 0.08));
+  r.csd_rel_err = std::nan(""); // a row without it stays without
+  EXPECT_TRUE(std::isnan(csd::with_packing(r, t).csd_rel_err));
   const auto none = csd::with_packing(r, csd::PackingTable{t[0]});
   EXPECT_DOUBLE_EQ(none.dFdt_err, 0.15); // no row for the shape, none over all
 }
 
 TEST(Packing, CsvRoundTrip) {
-  const csd::PackingTable t{{"circle", {0.01, 0, 0.02, 3, 9}, {0.09, 0.05, 0.13, 3, 9}},
-                            {csd::kAllShapes, {0, 0, 0.01, 5, 15}, {0.05, 0.02, 0.07, 5, 15}}};
+  const csd::PackingTable t{
+      {"circle", {0.01, 0, 0.02, 3, 9}, {0.09, 0.05, 0.13, 3, 9}, {0.02, 0, 0.04, 1, 4}},
+      {csd::kAllShapes, {0, 0, 0.01, 5, 15}, {0.05, 0.02, 0.07, 5, 15}, {}}};
   const std::string path = ::testing::TempDir() + "packing.csv";
   {
     std::ofstream f(path);
@@ -129,6 +138,22 @@ TEST(Packing, CsvRoundTrip) {
   EXPECT_DOUBLE_EQ(back[0].dFdt.value, 0.09);
   EXPECT_DOUBLE_EQ(back[0].dFdt.hi, 0.13);
   EXPECT_EQ(back[1].dFdt.runs, 15u);
+  EXPECT_DOUBLE_EQ(back[0].csd.value, 0.02);
+  EXPECT_DOUBLE_EQ(back[0].csd.hi, 0.04);
+  EXPECT_EQ(back[0].csd.scenes, 1u);
+  EXPECT_EQ(back[0].csd.runs, 4u);
+  EXPECT_EQ(back[1].csd.runs, 0u);
+  // a table written before the C_SD columns: C_SD's sd 0, of no run
+  std::ofstream(path) << "shape,scenes,runs,q_rel,q_rel_lo,q_rel_hi,dfdt_rel,dfdt_rel_lo,"
+                         "dfdt_rel_hi\ncircle,3,9,0,0,0,0.1,0,0.2\n";
+  const auto old = csd::read_packing_csv(path);
+  EXPECT_DOUBLE_EQ(old.at(0).dFdt.value, 0.1);
+  EXPECT_EQ(old.at(0).csd.value, 0.0);
+  EXPECT_EQ(old.at(0).csd.runs, 0u);
+  std::ofstream(path) << "shape,scenes,runs,q_rel,q_rel_lo,q_rel_hi,dfdt_rel,dfdt_rel_lo,"
+                         "dfdt_rel_hi,csd_rel\ncircle,3,9,0,0,0,0.1,0,0.2,0\n";
+  expect_error<csd::ParseError>([&] { csd::read_packing_csv(path); },
+                                {"some of the C_SD packing columns"});
   std::ofstream(path) << "shape,scenes,runs,q_rel,q_rel_lo,q_rel_hi,dfdt_rel,dfdt_rel_lo,"
                          "dfdt_rel_hi\ncircle,3,9,0,0,0,1.5,0,2\n";
   expect_error<csd::ParseError>([&] { csd::read_packing_csv(path); },
