@@ -311,7 +311,6 @@ RatioFit fit_ratio(const std::vector<double> &t, const std::vector<double> &y,
   // the count's part: its error for the share not followed
   const double share = (1 - f) * r.ratio * oc.f.slope_err;
   r.ratio_err = std::hypot(fd.slope_err, share) / std::fabs(bc);
-  r.reliable = fd.reliable && oc.f.reliable;
   if (!std::isfinite(r.ratio) || !std::isfinite(r.ratio_err))
     throw AnalysisError("The load-per-grain ratio over the fit window is not finite; the values "
                         "in the file are too large for a line fit: check the columns.");

@@ -80,7 +80,6 @@ struct RatioFit {
   double ratio = 0;     // b_y / b_c, unit of y per unit of c
   double ratio_err = 0; // 1-sigma error of ratio, same unit
   double follow = 0;    // b_s / ratio (dimensionless, unshrunk): 1 when y follows c's deviations
-  bool reliable = true; // both slopes' errors rest on kMinCorrelationTimes correlation times
 };
 
 // Throws AnalysisError as fit_line does, and for a count whose slope is 0.
