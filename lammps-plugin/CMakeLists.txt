@@ -7,7 +7,8 @@ add_library(silo_styles OBJECT fix_obstacle.cpp obstacle_parts.cpp fix_outflow.c
                                fix_freeze_silo.cpp fix_stability.cpp silo_compat.cpp
                                compute_obstacle_profile.cpp compute_silo_exit.cpp
                                pair_gran_hertz_history_2d.cpp fix_nve_sphere_2d.cpp
-                               fix_wall_gran_2d.cpp fix_gravity_2d.cpp siloplugin.cpp)
+                               fix_wall_gran_2d.cpp fix_gravity_2d.cpp contact_time.cpp
+                               siloplugin.cpp)
 target_include_directories(silo_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 silo_lammps_headers(silo_styles)
 # the 2d pair style derives from the GRANULAR package's gran/hertz/history; its and the 2d wall's

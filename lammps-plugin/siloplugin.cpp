@@ -6,6 +6,7 @@
 #include "siloplugin.h"
 
 #include "force.h"
+#include "input.h"
 #include "lammps.h"
 #include "lammpsplugin.h"
 #include "modify.h"
@@ -13,6 +14,7 @@
 
 #include "compute_obstacle_profile.h"
 #include "compute_silo_exit.h"
+#include "contact_time.h"
 #include "fix_freeze_silo.h"
 #include "fix_gravity_2d.h"
 #include "fix_nve_sphere_2d.h"
@@ -30,19 +32,20 @@ template <class Base, class T> Base *creator(LAMMPS *lmp, int narg, char **arg) 
   return new T(lmp, narg, arg);
 }
 
-template <class T> Pair *pair_creator(LAMMPS *lmp) {
-  return new T(lmp);
-}
-
 template <class Base> struct Entry {
   const char *name, *info;
   Base *(*creator)(LAMMPS *, int, char **);
 };
 
-struct PairEntry {
+// pair styles and commands: made from the LAMMPS instance alone
+template <class Base> struct PlainEntry {
   const char *name, *info;
-  Pair *(*creator)(LAMMPS *);
+  Base *(*creator)(LAMMPS *);
 };
+
+template <class Base, class T> Base *plain_creator(LAMMPS *lmp) {
+  return new T(lmp);
+}
 
 const Entry<Fix> FIXES[] = {
     {"obstacle", "frozen-grain obstacle or floor that reports its force",
@@ -65,9 +68,14 @@ const Entry<Compute> COMPUTES[] = {
      &creator<Compute, ComputeSiloExit>},
 };
 
-const PairEntry PAIRS[] = {
+const PlainEntry<Pair> PAIRS[] = {
     {"gran/hertz/history/2d", "gran/hertz/history with a contact kernel for dimension 2",
-     &pair_creator<PairGranHertzHistory2d>},
+     &plain_creator<Pair, PairGranHertzHistory2d>},
+};
+
+const PlainEntry<Command> COMMANDS[] = {
+    {"contact_time", "duration of a granular contact into a variable",
+     &plain_creator<Command, ContactTime>},
 };
 
 /* ---------------------------------------------------------------------- */
@@ -85,7 +93,8 @@ lammpsplugin_t describe(const char *style, const char *name, const char *info, v
 }
 
 /* ---------------------------------------------------------------------- */
-// Hand each style of one table of fixes or computes to LAMMPS's plugin registry.
+// Hand each style of one table to LAMMPS's plugin registry: fixes and computes through the
+// factory of (lmp, narg, arg), pair styles and commands through that of lmp alone.
 
 template <class Base, size_t N>
 void register_table(const Entry<Base> (&table)[N], const char *style, void *lmp, void *handle,
@@ -97,11 +106,21 @@ void register_table(const Entry<Base> (&table)[N], const char *style, void *lmp,
   }
 }
 
+template <class Base, size_t N>
+void register_table(const PlainEntry<Base> (&table)[N], const char *style, void *lmp, void *handle,
+                    lammpsplugin_regfunc register_plugin) {
+  for (const auto &e : table) {
+    lammpsplugin_t plugin = describe(style, e.name, e.info, handle);
+    plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(e.creator);
+    (*register_plugin)(&plugin, lmp);
+  }
+}
+
 } // namespace
 
 /* ---------------------------------------------------------------------- */
-// lmp_silo: insert the creators into the maps that `fix`, `compute` and `pair_style` look
-// styles up in.
+// lmp_silo: insert the creators into the maps that `fix`, `compute`, `pair_style` and the input
+// look styles and commands up in.
 
 void silo_register_styles(LAMMPS *lmp) {
   for (const auto &e : FIXES)
@@ -110,6 +129,8 @@ void silo_register_styles(LAMMPS *lmp) {
     (*lmp->modify->compute_map)[e.name] = e.creator;
   for (const auto &e : PAIRS)
     (*lmp->force->pair_map)[e.name] = e.creator;
+  for (const auto &e : COMMANDS)
+    (*lmp->input->command_map)[e.name] = e.creator;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -119,9 +140,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
   register_table(FIXES, "fix", lmp, handle, register_plugin);
   register_table(COMPUTES, "compute", lmp, handle, register_plugin);
-  for (const auto &e : PAIRS) {
-    lammpsplugin_t plugin = describe("pair", e.name, e.info, handle);
-    plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(e.creator);
-    (*register_plugin)(&plugin, lmp);
-  }
+  register_table(PAIRS, "pair", lmp, handle, register_plugin);
+  register_table(COMMANDS, "command", lmp, handle, register_plugin);
 }

@@ -180,7 +180,8 @@ TEST(Plugin, LoadsIntoLammpsWithThePluginPackage) {
   if (std::string(SILO_PLUGIN_LMP).empty())
     GTEST_SKIP() << "no LAMMPS with PLUGIN given (configure with -DSILO_PLUGIN_LMP=...)";
   const std::string in = write_temp("in.plugin", std::string("plugin load ") + SILO_PLUGIN_SO +
-                                                     "\n" + flowing_scene("run 5000\n", PAIR_2D));
+                                                     "\ncontact_time tc kn 2e5 v 1\n" +
+                                                     flowing_scene("run 5000\n", PAIR_2D));
   const std::string dir = in.substr(0, in.rfind('/'));
   const Result r = run("cd " + dir + " && " + SILO_PLUGIN_LMP + " -nocite -in " + in);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -188,6 +189,7 @@ TEST(Plugin, LoadsIntoLammpsWithThePluginPackage) {
   EXPECT_NE(r.output.find("Loading plugin: gran/hertz/history with a contact kernel"),
             std::string::npos);
   EXPECT_NE(r.output.find("fix obstacle obs: built a bar of 19 grains"), std::string::npos);
+  EXPECT_NE(r.output.find("contact_time: tc = "), std::string::npos) << r.output;
   // the same scene in lmp_silo gives the same numbers
   const Result ref = run_lmp_silo(flowing_scene("run 5000\n", PAIR_2D));
   const auto a = thermo_rows(r.output), b = thermo_rows(ref.output);

@@ -4,7 +4,9 @@
 #include "silo_test.h"
 
 #include "atom.h"
+#include "input.h"
 #include "lammps.h"
+#include "variable.h"
 
 #include "silo/contact.h"
 #include "silo_compat.h"
@@ -230,6 +232,70 @@ TEST(Guard, AnUnknownKeywordIsNamed) {
                           "vmax, warn or stop)"),
             std::string::npos)
       << r.output;
+}
+
+namespace {
+
+// The value contact_time stored in the internal variable `name`.
+double variable(Lammps &l, const char *name) {
+  LAMMPS_NS::Variable *v = l.lmp->input->variable;
+  const int i = v->find(name);
+  EXPECT_GE(i, 0) << "no variable " << name;
+  return i >= 0 ? v->compute_equal(i) : std::nan("");
+}
+
+} // namespace
+
+TEST(ContactTime, UndampedHertzIsTheAnalyticTimeAndScalesWithTheDiameter) {
+  Lammps l;
+  l.cmd("contact_time tc kn 2e5 v 4\ncontact_time tc_half kn 2e5 v 4 diameter 0.5");
+  EXPECT_NEAR(variable(l, "tc") / hertz_contact_time(2e5, 4.0), 1.0, 1e-7);
+  // t_c ~ (m_eff^2 / (K^2 v))^(1/5) ~ (d^6 / d)^(1/5) = d
+  EXPECT_NEAR(variable(l, "tc_half") / variable(l, "tc"), 0.5, 1e-12);
+  // a wall: m_eff = m and R_eff = R, so m_eff^2/K^2 is 4 x 1/2 = 2 times that of two grains
+  l.cmd("contact_time tw kn 2e5 v 4 partner wall");
+  EXPECT_NEAR(variable(l, "tw") / variable(l, "tc"), std::pow(2.0, 0.2), 1e-12);
+}
+
+TEST_P(HeadOn, ContactTimeOfTheDampedContactIsTheCollisionsDuration) {
+  // the paper's contact: kn = 2e8, gamma_n = 1e4, two grains meeting at v = 1
+  const Collision c = head_on(2e8, 1e4, 1.0, 400, GetParam());
+  Lammps l;
+  l.cmd("contact_time tc kn 2e8 gamma_n 1e4 v 1");
+  std::printf("measured / contact_time = %.6f\n", c.contact_time / variable(l, "tc"));
+  // the damping lengthens this contact by 0.42 %: the tolerance tells it from the undamped one
+  EXPECT_NEAR(c.contact_time / variable(l, "tc"), 1.0, 1e-3);
+}
+
+TEST(ContactTime, UpdatesItsInternalVariableAndRefusesAnotherStyle) {
+  Lammps l;
+  l.cmd("contact_time tc kn 2e5\ncontact_time tc kn 2e7");
+  EXPECT_NEAR(variable(l, "tc") / hertz_contact_time(2e7, 1.0), 1.0, 1e-7);
+  const Result r = run_lmp_silo("variable tc equal 1\ncontact_time tc kn 2e5\n");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("ERROR: contact_time: variable tc exists and is not internal-style; "
+                          "delete it first"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(ContactTime, BadArgumentsAreNamed) {
+  const std::pair<const char *, const char *> cases[] = {
+      {"contact_time tc v 2", "ERROR: contact_time: the normal stiffness kn is required"},
+      {"contact_time tc kn 2e5 colour red", "ERROR: contact_time: unknown keyword colour"},
+      {"contact_time tc kn 2e5 partner floor",
+       "ERROR: contact_time: partner floor is not grain, frozen or wall"},
+      {"contact_time tc kn 2e5 diameter -1",
+       "ERROR: contact_time: diameter -1 and density 1 must be positive"},
+      {"contact_time tc kn 2e5 v", "ERROR: contact_time: keyword v needs a value"},
+      {"contact_time tc kn -5", "ERROR: contact_time: kn -5 must be positive"},
+      {"contact_time tc kn 2e5 v 0", "ERROR: contact_time: --v (impact speed) must be positive"},
+  };
+  for (const auto &[line, message] : cases) {
+    const Result r = run_lmp_silo(std::string(line) + "\n");
+    EXPECT_NE(r.status, 0) << line;
+    EXPECT_NE(r.output.find(message), std::string::npos) << line << "\n" << r.output;
+  }
 }
 
 namespace {
