@@ -5,6 +5,7 @@
 
 #include "fit.h"
 
+#include "csd/errors.h"
 #include "csd/plot.h"
 #include "csd/stability_study.h"
 #include "csd/table.h"
@@ -42,6 +43,19 @@ std::string collision_table(const std::string &path) {
   for (auto &[steps, by_kn] : err)
     out += fmt::format("| {} | {} | {} |\n", steps, by_kn["2e5"], by_kn["2e8"]);
   return out;
+}
+
+/* ---------------------------------------------------------------------- */
+// @COLLISION_ERR STEPS@: the energy error of the soft grains' collision (kn = 2e5) at STEPS steps
+// per contact, as collision.csv writes it.
+std::string collision_error(const std::string &path, const std::string &arg) {
+  const csd::CsvTable t = csd::read_csv(path);
+  const std::size_t ckn = t.column("kn"), csteps = t.column("steps_per_contact"),
+                    cerr = t.column("ke_rel_error");
+  for (std::size_t r = 0; r < t.rows.size(); ++r)
+    if (t.rows[r][ckn] == "2e5" && t.rows[r][csteps] == arg) return t.rows[r][cerr];
+  throw csd::InputError("@COLLISION_ERR " + arg + "@: " + path +
+                        " has no collision at kn = 2e5 with " + arg + " steps per contact.");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -191,6 +205,8 @@ csd::Renderers stability_report(const ReportPaths &p) {
   csd::Renderers r = csd::stability_renderers(results);
   r.insert({{"COLLISION",
              [f = dir + "/collision.csv"](const std::string &) { return collision_table(f); }},
+            {"COLLISION_ERR",
+             [f = dir + "/collision.csv"](const std::string &a) { return collision_error(f, a); }},
             {"RUNS", [t = runs_table(results)](const std::string &) { return t; }},
             {"TOUT", [t = tout_table(results)](const std::string &) { return t; }},
             {"BUDGET", [t = budget_table(budgets)](const std::string &) { return t; }}});

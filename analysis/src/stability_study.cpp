@@ -185,18 +185,78 @@ double finest_tout(const CsvTable &t) {
 }
 
 /* ---------------------------------------------------------------------- */
-// The rows of each run in its automatic window at the finest output interval, looked up by name.
+// One number of one row, looked up by run name, window and output interval (RUN[:WINDOW[:TOUT]],
+// the automatic window and the finest interval by default), and every run's name for `*`.
 Renderers stability_renderers(const CsvTable &t) {
   const std::size_t run = t.column("run"), window = t.column("window"), tout = t.column("tout");
   const double finest = finest_tout(t);
-  auto value = [t, run, window, tout, finest](const std::string &ph, const std::string &name,
-                                              const std::string &column) {
+  auto cell = [t](std::size_t r, const std::string &column) {
+    const auto ends = [&](const char *suffix) {
+      const std::string x = suffix;
+      return column.size() > x.size() && column.compare(column.size() - x.size(), x.size(), x) == 0;
+    };
+    const auto base = [&](std::size_t cut) { return column.substr(0, column.size() - cut); };
+    if (column == "span") return t.number(r, t.column("tmax")) - t.number(r, t.column("tmin"));
+    if (ends("_abs")) return std::fabs(t.number(r, t.column(base(4))));
+    if (ends("_pct"))
+      return 100 * t.number(r, t.column(base(4) + "_err")) /
+             std::fabs(t.number(r, t.column(base(4))));
+    return t.number(r, t.column(column));
+  };
+  // RUN[:WINDOW[:TOUT]] as (run, window, interval)
+  struct Row {
+    std::string run, window = "auto";
+    double tout = 0;
+  };
+  auto parse = [finest](const std::string &ph, const std::string &sel) {
+    std::vector<std::string> w;
+    std::istringstream in(sel);
+    for (std::string part; std::getline(in, part, ':');)
+      w.push_back(part);
+    if (w.empty() || w.size() > 3)
+      throw InputError(fmt::format("@{}@: {} is not RUN[:WINDOW[:TOUT]].", ph, sel));
+    Row row{w[0], w.size() > 1 ? w[1] : "auto", finest};
+    if (w.size() > 2) try {
+        row.tout = std::stod(w[2]);
+      } catch (const std::exception &) {
+        throw InputError(fmt::format("@{}@: {} is not an output interval.", ph, w[2]));
+      }
+    return row;
+  };
+  // the table's row of `sel`, or rows.size()
+  auto find = [t, run, window, tout](const Row &sel) {
     for (std::size_t r = 0; r < t.rows.size(); ++r)
-      if (t.rows[r][run] == name && t.rows[r][window] == "auto" && t.number(r, tout) == finest)
-        return t.number(r, t.column(column));
-    throw InputError(fmt::format("@{}@: results.csv has no run {} in the automatic window at "
-                                 "output interval {:g}.",
-                                 ph, name, finest));
+      if (t.rows[r][run] == sel.run && t.rows[r][window] == sel.window &&
+          t.number(r, tout) == sel.tout)
+        return r;
+    return t.rows.size();
+  };
+  auto value = [t, parse, find, cell](const std::string &ph, const std::string &sel,
+                                      const std::string &column) {
+    const Row row = parse(ph, sel);
+    const std::size_t r = find(row);
+    if (r == t.rows.size())
+      throw InputError(fmt::format("@{}@: results.csv has no run {} in the window {} at output "
+                                   "interval {:g}.",
+                                   ph, row.run, row.window, row.tout));
+    return cell(r, column);
+  };
+  // the runs of a set: `*` (with the qualifiers of RUN) stands for every run of the table that
+  // has that window and output interval
+  auto expand = [t, run, parse, find](const std::string &ph, const std::vector<std::string> &sels) {
+    std::vector<std::string> out;
+    for (const auto &sel : sels) {
+      if (sel.empty() || sel[0] != '*') {
+        out.push_back(sel);
+        continue;
+      }
+      Row row = parse(ph, sel);
+      for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        row.run = t.rows[r][run];
+        if (find(row) == r) out.push_back(row.run + sel.substr(1));
+      }
+    }
+    return out;
   };
   struct Args {
     std::vector<std::string> w;
@@ -221,9 +281,13 @@ Renderers stability_renderers(const CsvTable &t) {
     double mean = 0, sd = 0, sem = 0, min = 0, max = 0;
     double err = 0; // the mean of the runs' errors (with_err)
   };
-  auto set = [value](const std::string &ph, const std::string &column,
-                     const std::vector<std::string> &runs, bool with_err) {
+  auto set = [value, expand](const std::string &ph, const std::string &column,
+                             const std::vector<std::string> &selected, bool with_err) {
     Set s;
+    const std::vector<std::string> runs = expand(ph, selected);
+    if (runs.size() < 2)
+      throw InputError(fmt::format("@{}@ selects {} run(s); a statistic over runs needs 2 or more.",
+                                   ph, runs.size()));
     const double n = static_cast<double>(runs.size());
     std::vector<double> v;
     for (const auto &r : runs)
@@ -252,7 +316,7 @@ Renderers stability_renderers(const CsvTable &t) {
           {"STAB_SET",
            [=](const std::string &arg) {
              const std::string ph = "STAB_SET " + arg;
-             const Args a = words(ph, arg, 1, 2);
+             const Args a = words(ph, arg, 1, 1);
              const Set s = set(ph, a.w[1], {a.w.begin() + 3, a.w.end()}, a.w[0] == "sd_err");
              const std::map<std::string, double> stat = {
                  {"mean", s.mean}, {"sd", s.sd}, {"sem", s.sem}, {"min", s.min}, {"max", s.max}};
@@ -265,7 +329,7 @@ Renderers stability_renderers(const CsvTable &t) {
            }},
           {"STAB_VS", [=](const std::string &arg) {
              const std::string ph = "STAB_VS " + arg;
-             const Args a = words(ph, arg, 1, 2);
+             const Args a = words(ph, arg, 1, 1);
              const Set s = set(ph, a.w[1], {a.w.begin() + 3, a.w.end()}, false);
              return fmt::format("{:+.{}f} +- {:.{}f}", value(ph, a.w[0], a.w[1]) - s.mean, a.dec,
                                 std::hypot(value(ph, a.w[0], a.w[1] + "_err"), s.sem), a.dec);

@@ -45,8 +45,11 @@ std::string stability_table(const std::vector<std::string> &run_dirs, std::ostre
 // a table without rows.
 double finest_tout(const CsvTable &t);
 
-// A report's numbers from the table (results.csv), of each run in its automatic window at
-// finest_tout (COLUMN a column of the table, its error COLUMN_err; DEC decimals):
+// A report's numbers from the table (results.csv). RUN selects one row: RUN[:WINDOW[:TOUT]], the
+// run in its automatic window (WINDOW "auto", or "30" for the first 30 time units) at the output
+// interval TOUT (the table's finest, finest_tout, by default); in a set, `*` with the same
+// qualifiers stands for every run of the table. COLUMN is a column of the table, its error
+// COLUMN_err, or: span (tmax - tmin), X_abs (|X|), X_pct (100 X_err / |X|). DEC decimals.
 //   @STAB RUN COLUMN DEC@                "0.339"
 //   @STAB_PM RUN COLUMN DEC@             "0.339 +- 0.018"
 //   @STAB_SET STAT COLUMN DEC RUN...@    over the runs: mean, sd (sample standard deviation),

@@ -101,12 +101,12 @@ TEST(StabilityStudy, LogWithoutTheSceneLines) {
 TEST(StabilityStudy, ReportPlaceholders) {
   csd::CsvTable t;
   t.path = "results.csv";
-  t.columns = {"run", "tout", "window", "csd_ratio", "csd_ratio_err"};
-  t.rows = {{"a", "0.05", "auto", "0.30", "0.02"},
-            {"b", "0.05", "auto", "0.34", "0.02"},
-            {"b", "0.1", "auto", "9", "9"},
-            {"c", "0.05", "auto", "0.35", "0.03"},
-            {"c", "0.05", "30", "7", "7"}};
+  t.columns = {"run", "tout", "window", "csd_ratio", "csd_ratio_err", "tmin", "tmax", "dFdt"};
+  t.rows = {{"a", "0.05", "auto", "0.30", "0.02", "0", "150", "-1.5"},
+            {"b", "0.05", "auto", "0.34", "0.02", "0", "150", "-1.6"},
+            {"b", "0.1", "auto", "9", "9", "0", "150", "-1.6"},
+            {"c", "0.05", "auto", "0.35", "0.03", "0.1", "145", "-1.7"},
+            {"c", "0.05", "30", "7", "7", "0", "30", "1"}};
   t.lines = {2, 3, 4, 5, 6};
   const auto r = csd::stability_renderers(t);
   EXPECT_EQ(r.at("STAB")("b csd_ratio 3"), "0.340");
@@ -118,6 +118,15 @@ TEST(StabilityStudy, ReportPlaceholders) {
   EXPECT_EQ(r.at("STAB_SET")("min csd_ratio 2 a b c"), "0.30");
   EXPECT_EQ(r.at("STAB_SET")("max csd_ratio 2 a b c"), "0.35");
   EXPECT_EQ(r.at("STAB_SET")("sd_err csd_ratio 3 a b"), "1.4");
+  // another window and output interval, derived columns, and every run of the table
+  EXPECT_EQ(r.at("STAB")("c:30 csd_ratio 0"), "7");
+  EXPECT_EQ(r.at("STAB")("b:auto:0.1 csd_ratio 0"), "9");
+  EXPECT_EQ(r.at("STAB")("c csd_ratio_pct 2"), "8.57"); // 100 x 0.03 / 0.35
+  EXPECT_EQ(r.at("STAB")("c span 1"), "144.9");
+  EXPECT_EQ(r.at("STAB")("a dFdt_abs 2"), "1.50");
+  EXPECT_EQ(r.at("STAB_SET")("mean csd_ratio 3 *"), "0.330"); // a, b, c
+  // c alone has the window 30 and b alone the interval 0.1; * with a plain run is two
+  EXPECT_EQ(r.at("STAB_SET")("max csd_ratio 0 * *:30"), "7");
   // c - 0.32 = +0.03, error hypot(0.03, 0.02) = 0.036
   EXPECT_EQ(r.at("STAB_VS")("c csd_ratio 3 a b"), "+0.030 +- 0.036");
   auto message = [&](const std::string &name, const std::string &arg) {
@@ -129,12 +138,22 @@ TEST(StabilityStudy, ReportPlaceholders) {
     return std::string("no error");
   };
   EXPECT_EQ(message("STAB", "d csd_ratio 3"), "@STAB d csd_ratio 3@: results.csv has no run d in "
-                                              "the automatic window at output interval 0.05.");
+                                              "the window auto at output interval 0.05.");
+  EXPECT_EQ(message("STAB", "a:30 csd_ratio 3"), "@STAB a:30 csd_ratio 3@: results.csv has no "
+                                                 "run a in the window 30 at output interval 0.05.");
+  EXPECT_EQ(message("STAB", "a:auto:x csd_ratio 3"),
+            "@STAB a:auto:x csd_ratio 3@: x is not an output interval.");
   EXPECT_EQ(message("STAB_SET", "median csd_ratio 3 a b"),
             "@STAB_SET median csd_ratio 3 a b@: median is not a statistic (mean, sd, sem, min, "
             "max or sd_err).");
   EXPECT_EQ(message("STAB_SET", "mean csd_ratio 3 a"),
-            "@STAB_SET mean csd_ratio 3 a@ has too few words (see csd/stability_study.h).");
+            "@STAB_SET mean csd_ratio 3 a@ selects 1 run(s); a statistic over runs needs 2 or "
+            "more.");
+  EXPECT_EQ(message("STAB_SET", "mean csd_ratio 3"),
+            "@STAB_SET mean csd_ratio 3@ has too few words (see csd/stability_study.h).");
+  EXPECT_EQ(message("STAB_SET", "min csd_ratio 0 *:auto:0.1"),
+            "@STAB_SET min csd_ratio 0 *:auto:0.1@ selects 1 run(s); a statistic over runs needs "
+            "2 or more.");
   EXPECT_EQ(message("STAB", "a csd_ratio x"),
             "@STAB a csd_ratio x@: x is not a number of decimals.");
 }
