@@ -1,6 +1,7 @@
 // csd report beyond: docs/beyond.md from the committed tables: the studies' runs
 // (results/runs-replicas.csv as the paper's scene, results/runs-STUDY.csv for each study run),
-// the measured cost (results/beyond-cost.csv) and the predicted one (results/beyond-predict.csv).
+// the measured cost (results/beyond-cost.csv), the predicted one (results/beyond-predict.csv) and
+// the predicted step time on many ranks (results/beyond-ranks.csv).
 #include "report.h"
 
 #include "csd/beyond.h"
@@ -193,6 +194,13 @@ csd::Renderers beyond_report(const ReportPaths &p) {
                                  {"label", "ngrains", "phase", "ranks", "sim_time", "wall_s",
                                   "cpu_pct", "cpu_s", "cpu_s_per_time", "ns_per_atom_step",
                                   "load_start", "load_end"});
+           }},
+          {"RANKS",
+           [res = p.results](const std::string &) {
+             return csv_markdown(res + "/beyond-ranks.csv",
+                                 {"label", "box_w", "grain_d", "ngrains", "pile_height", "ranks",
+                                  "grid", "atoms_per_rank", "step_us", "speedup", "efficiency",
+                                  "measured_speedup"});
            }},
           {"PREDICT", [res = p.results](const std::string &) {
              return csv_markdown(res + "/beyond-predict.csv",

@@ -114,6 +114,19 @@ std::string beverloo(const std::vector<csd::RunRow> &runs, const csd::PlotOption
 }
 
 /* ---------------------------------------------------------------------- */
+// @PULL_CHANCE N LO HI@: csd::pull_sd_chance in per cent, "64 %".
+std::string pull_chance(const std::string &arg) {
+  const auto w = csd::placeholder_words(arg);
+  if (w.size() != 3) throw csd::InputError("@PULL_CHANCE " + arg + "@ needs three words: N LO HI.");
+  try {
+    return fmt::format(
+        "{:.0f} %", 100 * csd::pull_sd_chance(std::stoul(w[0]), std::stod(w[1]), std::stod(w[2])));
+  } catch (const std::logic_error &e) { // std::invalid_argument, std::out_of_range
+    throw csd::InputError("@PULL_CHANCE " + arg + "@: " + e.what());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
 // The replicas' spread (results/runs-replicas.csv), also written into results/replicas.csv.
 std::string replicas(const std::string &results, double g, const csd::FitSelection &sel) {
   const std::string runs = results + "/runs-replicas.csv";
@@ -218,6 +231,10 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
     if (!committed(file)) return "(no runs-" + name + ".csv committed yet)";
     return csd::variant_tables(read(file), runs, fits, v->labels, g, sel);
   };
+  // the prose beside a variant's tables: @VARIANT_SAME NAME@, @VARIANT_Q NAME@
+  auto compared = [results = p.results, runs, read](const std::string &name) {
+    return csd::compare_variant(read(results + "/runs-" + name + ".csv"), runs);
+  };
   // the verdict table (results/causes.csv): the default runs, then every committed variant
   std::vector<csd::VariantRuns> cause_runs = {{"default", "", runs}};
   for (const auto &v : variants())
@@ -231,27 +248,32 @@ csd::Renderers reproduction_report(const ReportPaths &p) {
   csd::Renderers r = csd::cause_renderers(causes);
   r.merge(csd::csd_renderers(runs, g, sel));
   r.merge(csd::run_renderers(runs, g, sel));
-  r.insert({{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
-            {"CSD_TABLE", fixed(table.str())},
-            {"CHECK", fixed(csd::fit_check_table(fits))},
-            {"THRESHOLD",
-             [](const std::string &name) {
-               return fmt::format("{:g}", csd::threshold(csd::thresholds(), name));
-             }},
-            {"MODELS", fixed(csd::csd_model_table(runs, fits, g))},
-            {"EXCLUDED", fixed(excluded)},
-            {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},
-            {"RATIO", fixed(csd::run_csd_tables(runs, shapes, g, sel))},
-            {"WBAND", fixed(csd::loading_band_table(fits))},
-            {"BEVERLOO", fixed(beverloo(runs, p.plot))},
-            {"VARIANT", variant},
-            {"WIDTH", fixed(width)},
-            {"REPLICAS", fixed(replicas(p.results, g, sel))},
-            {"PACKING", fixed(packing_markdown(pack))},
-            {"PAIR2D_IDENTITY", fixed(pair2d_identity(p.results + "/pair2d-identity.csv"))},
-            {"SNAPSHOTS", fixed(snapshots(p.results))},
-            {"FIGS_VS_L", fixed(figure_links(vs_L, p.figs, "q_dfdt_vs_L"))},
-            {"FIGS_CSD_VS_L", fixed(figure_links(csd_vs_L, p.figs, "csd_vs_L"))}});
+  r.insert(
+      {{"NRUNS", fixed(fmt::format("{} runs in docs/results/runs.csv.", runs.size()))},
+       {"CSD_TABLE", fixed(table.str())},
+       {"CHECK", fixed(csd::fit_check_table(fits))},
+       {"THRESHOLD",
+        [](const std::string &name) {
+          return fmt::format("{:g}", csd::threshold(csd::thresholds(), name));
+        }},
+       {"MODELS", fixed(csd::csd_model_table(runs, fits, g))},
+       {"EXCLUDED", fixed(excluded)},
+       {"PERW", fixed(csd::csd_by_width_table(runs, shapes, g, sel))},
+       {"RATIO", fixed(csd::run_csd_tables(runs, shapes, g, sel))},
+       {"WBAND", fixed(csd::loading_band_table(fits))},
+       {"BEVERLOO", fixed(beverloo(runs, p.plot))},
+       {"VARIANT", variant},
+       {"VARIANT_SAME",
+        [compared](const std::string &n) { return csd::same_runs_text(compared(n)); }},
+       {"VARIANT_Q", [compared](const std::string &n) { return csd::q_shift_text(compared(n)); }},
+       {"WIDTH", fixed(width)},
+       {"REPLICAS", fixed(replicas(p.results, g, sel))},
+       {"PULL_CHANCE", pull_chance},
+       {"PACKING", fixed(packing_markdown(pack))},
+       {"PAIR2D_IDENTITY", fixed(pair2d_identity(p.results + "/pair2d-identity.csv"))},
+       {"SNAPSHOTS", fixed(snapshots(p.results))},
+       {"FIGS_VS_L", fixed(figure_links(vs_L, p.figs, "q_dfdt_vs_L"))},
+       {"FIGS_CSD_VS_L", fixed(figure_links(csd_vs_L, p.figs, "csd_vs_L"))}});
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "csd/replicas.h"
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +52,16 @@ Spread spread(const std::vector<double> &values, const std::vector<double> &erro
   std::sort(e.begin(), e.end());
   s.err_median = n % 2 ? e[n / 2] : 0.5 * (e[n / 2 - 1] + e[n / 2]);
   return s;
+}
+
+/* ---------------------------------------------------------------------- */
+double pull_sd_chance(std::size_t n, double lo, double hi) {
+  if (n < 2 || !(lo >= 0) || !(hi >= lo))
+    throw std::invalid_argument(fmt::format(
+        "A pull sd's chance needs 2 or more replicas and 0 <= lo <= hi; got n = {}, [{}, {}].", n,
+        lo, hi));
+  const double dof = static_cast<double>(n - 1);
+  return gsl_cdf_chisq_P(dof * hi * hi, dof) - gsl_cdf_chisq_P(dof * lo * lo, dof);
 }
 
 RunCsd run_csd(const RunRow &r, double g) {

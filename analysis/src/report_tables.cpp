@@ -398,6 +398,63 @@ std::string variant_tables(const std::vector<RunRow> &variant, const std::vector
 }
 
 /* ---------------------------------------------------------------------- */
+// Pairs by scene and seed; the default run of a pair is the last of that scene and seed.
+VariantComparison compare_variant(const std::vector<RunRow> &variant,
+                                  const std::vector<RunRow> &defaults) {
+  std::map<std::tuple<std::string, double, double, long>, const RunRow *> base;
+  auto key = [](const RunRow &r) { return std::tuple_cat(scene(r), std::make_tuple(r.meta.seed)); };
+  for (const auto &r : defaults)
+    base[key(r)] = &r;
+  VariantComparison c;
+  bool first = true;
+  for (const auto &v : variant) {
+    const auto it = base.find(key(v));
+    if (it == base.end()) continue;
+    const RunRow &d = *it->second;
+    if (v.Q == d.Q) { // the same count to the digit: the same discharge
+      c.same_L.push_back(v.meta.L);
+      c.same_tmax = std::max(c.same_tmax, v.tmax);
+    }
+    if (v.clogged || d.clogged || !(d.Q > 0)) continue;
+    ++c.steady;
+    if (v.Q < d.Q) ++c.lower;
+    const double rel = 100 * std::fabs(v.Q / d.Q - 1);
+    const double pull = std::fabs(v.Q - d.Q) / std::hypot(v.Q_err, d.Q_err);
+    c.rel_min = first ? rel : std::min(c.rel_min, rel);
+    c.rel_max = first ? rel : std::max(c.rel_max, rel);
+    c.pull_max = first ? pull : std::max(c.pull_max, pull);
+    first = false;
+  }
+  std::sort(c.same_L.begin(), c.same_L.end());
+  return c;
+}
+
+/* ---------------------------------------------------------------------- */
+// "L = a, b and c d, whose windows end by t = T".
+std::string same_runs_text(const VariantComparison &c) {
+  if (c.same_L.empty()) return "no run";
+  std::string list;
+  for (std::size_t i = 0; i < c.same_L.size(); ++i)
+    list += (i == 0                     ? ""
+             : i + 1 == c.same_L.size() ? " and "
+                                        : ", ") +
+            fmt::format("{:g}", c.same_L[i]);
+  return fmt::format("L = {} d, whose windows end by t = {:g}", list, c.same_tmax);
+}
+
+/* ---------------------------------------------------------------------- */
+// "Q is lower in all N scenes ...", "higher in all", or "lower in k of N".
+std::string q_shift_text(const VariantComparison &c) {
+  if (c.steady == 0) return "no scene has two runs that did not clog";
+  const std::string where = c.lower == c.steady ? fmt::format("lower in all {}", c.steady)
+                            : c.lower == 0      ? fmt::format("higher in all {}", c.steady)
+                                           : fmt::format("lower in {} of {}", c.lower, c.steady);
+  return fmt::format("Q is {} scenes where neither run clogged (by {:.1f}-{:.1f} %, each within "
+                     "{:.1f} combined errors)",
+                     where, c.rel_min, c.rel_max, c.pull_max);
+}
+
+/* ---------------------------------------------------------------------- */
 // C_SD by bar width, one column per series.
 std::string bar_width_table(const std::vector<WidthSeries> &series) {
   std::vector<std::string> titles;

@@ -71,6 +71,11 @@ struct ReplicaSet {
   double Q_drift = std::nan(""), Q_drift_err = std::nan("");
 };
 
+// The chance (0..1) that the pull sd of n replicas lies in [lo, hi] when their errors are right:
+// (n - 1) pull_sd^2 then follows chi-square with n - 1 degrees of freedom (for equal errors, by
+// Spread's definition of the pulls). Throws std::invalid_argument for n < 2 or lo > hi.
+double pull_sd_chance(std::size_t n, double lo, double hi);
+
 // The runs of one scene.
 struct SceneRuns {
   std::string shape;

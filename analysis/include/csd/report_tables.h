@@ -80,6 +80,25 @@ std::string variant_tables(const std::vector<RunRow> &variant, const std::vector
                            const std::vector<ShapeFit> &all, const VariantLabels &labels, double g,
                            const FitSelection &sel);
 
+// A variant's runs against the default runs of the same scene and seed, for the prose beside
+// variant_tables: the pairs whose Q is the same to the digit (the same count, so the same
+// discharge; the load may differ in its last digits), and over the pairs where neither run
+// clogged, how Q moved.
+struct VariantComparison {
+  std::vector<double> same_L;      // d, of the identical pairs, ascending
+  double same_tmax = 0;            // the latest end of their windows (time)
+  std::size_t steady = 0;          // pairs where neither run clogged
+  std::size_t lower = 0;           // of those, with the variant's Q below the default's
+  double rel_min = 0, rel_max = 0; // |Q_variant / Q_default - 1| over them, per cent
+  double pull_max = 0;             // the largest |Q_variant - Q_default| / hypot of their errors
+};
+VariantComparison compare_variant(const std::vector<RunRow> &variant,
+                                  const std::vector<RunRow> &defaults);
+// Its words: "L = 1.6 and 3.2 d, whose windows end by t = 6.3" (or "no run") and "Q is lower in
+// all 8 scenes where neither run clogged (by 0.3-3.6 %, each within 1.7 combined errors)".
+std::string same_runs_text(const VariantComparison &c);
+std::string q_shift_text(const VariantComparison &c);
+
 // csd_vs_bar_width's series as a table: one row per bar width, one column per series.
 std::string bar_width_table(const std::vector<WidthSeries> &series);
 

@@ -3,6 +3,8 @@
 
   beyond_cost.py LABEL=LOG[:PHASE] ... > docs/results/beyond-cost.csv
   beyond_cost.py predict docs/results/beyond-cost.csv LMP WORKDIR > docs/results/beyond-predict.csv
+  beyond_cost.py ranks docs/results/performance.json docs/results/beyond-cost.csv LMP WORKDIR \
+      > docs/results/beyond-ranks.csv
 
 PHASE is fill (the runs before the exit opens) or discharge (the runs after it; of a resumed
 log, those after its last resume), default both. Each row sums LAMMPS's "Loop time" blocks of
@@ -16,6 +18,9 @@ per shape), from the 1-rank rows of the cost table: the CPU time of an atom-step
 discharge measured, times the atoms (ngrains, from in.silo itself: LMP runs each scene for 0.001
 time units) and the steps (dt, the same way) of the fill and the discharge (their durations: see
 DISCHARGE_PAPER and predict()).
+ranks: the wall time of a step of the large scenes on 1-64 ranks, predicted from the benchmark's
+measurements (performance.json) by the model of ranks_model() below, and checked against the
+2-rank rows of the cost table.
 Python 3 standard library only.
 """
 
@@ -28,6 +33,7 @@ LOOP = re.compile(r"^Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+
 CPU = re.compile(r"^(\S+)% CPU use with (\d+) MPI tasks")
 SCENE = re.compile(r"^SiloCSD scene: .* ngrains=(\d+) ")
 DT = re.compile(r"^SiloCSD: t_contact=\S+ at v=\S+ dt=(\S+) ")
+PILE = re.compile(r"^SiloCSD: pile top expected (\S+) above the exit")
 COLUMNS = ["label", "box_w", "grain_d", "dispersity", "ngrains", "phase", "ranks", "sim_time",
            "atoms", "wall_s", "cpu_s", "cpu_pct", "cpu_s_per_time", "wall_s_per_time",
            "ns_per_atom_step", "load_start", "load_end"]
@@ -120,7 +126,8 @@ DISCHARGE_PAPER = 200.0
 
 
 def setup(lmp, work, name, variables):
-    """ngrains, dt and the mean grain mass of a scene, from in.silo stopped after 0.001 time units."""
+    """ngrains, dt and the pile's expected height of a scene, from in.silo stopped after 0.001
+    time units."""
     import subprocess
     d = os.path.join(work, name)
     os.makedirs(d, exist_ok=True)
@@ -134,7 +141,8 @@ def setup(lmp, work, name, variables):
         lines = f.read().splitlines()
     n = int(next(m.group(1) for m in map(SCENE.match, lines) if m))
     dt = float(next(m.group(1) for m in map(DT.match, lines) if m))
-    return n, dt
+    pile = float(next(m.group(1) for m in map(PILE.match, lines) if m))
+    return n, dt, pile
 
 
 def predict(cost_csv, lmp, work):
@@ -153,7 +161,7 @@ def predict(cost_csv, lmp, work):
     for study, shapes, points in STUDIES:
         for p in points:
             v = {"box_w": "34", "grain_d": "1", "dispersity": "0", **p}
-            n, dt = setup(lmp, work, "_".join(f"{k}{x}" for k, x in v.items()), v)
+            n, dt, _ = setup(lmp, work, "_".join(f"{k}{x}" for k, x in v.items()), v)
             w, gd, s = float(v["box_w"]), float(v["grain_d"]), float(v["dispersity"])
             area = n * gd ** 2 * (1 + s * s / 12) / 1900  # <d_g^2>; the paper's area = 1
             t_fill = f1 + (f2 - f1) * (w - w1) / (w2 - w1)
@@ -170,11 +178,108 @@ def predict(cost_csv, lmp, work):
     w.writerows(out)
 
 
+# ------------------------------------------------------------------------------ ranks --
+# The large scenes of the studies, and the rank counts of the prediction.
+RANK_SCENES = [{"box_w": "34", "grain_d": "1"}, {"box_w": "68", "grain_d": "1"},
+               {"box_w": "136", "grain_d": "1"}, {"box_w": "34", "grain_d": "0.25"}]
+RANK_COUNTS = [1, 2, 4, 8, 16, 32, 64]
+# LAMMPS exchanges ghosts in two swaps per decomposed dimension (one each way; at a wall the
+# swap still sends an empty message), forward (x, v, omega) and reverse (f, torque) every step.
+MESSAGES_PER_DIM = 4
+
+
+def grids(p):
+    """The px x py grids of p ranks."""
+    return [(px, p // px) for px in range(1, p + 1) if p % px == 0]
+
+
+def ranks_model(perf):
+    """The model's constants from the benchmark (the paper's scene, box_w 34, grain_d 1):
+    us per atom-step on one rank, the imbalance of two ranks, the latency of one message (us),
+    and the cost of the halo per unit of its length (us per d of the paper's pile height H).
+    Two ranks cut the pile into columns at the exit: one face of length H each, MESSAGES_PER_DIM
+    messages; their Comm time beyond those messages' latency is the halo's transfer."""
+    t1, t2 = perf["np1_us_per_step"], perf["np2_us_per_step"]
+    comm2 = perf["np2_comm_min_us_per_step"]
+    latency = perf["mpi_message_us"]["8_bytes"]
+    per_atom = t1 / perf["atoms"]
+    imbalance = (t2 - comm2) / (t1 / 2) - 1
+    halo = (comm2 - MESSAGES_PER_DIM * latency)  # us for one face of the paper's pile height
+    return per_atom, imbalance, latency, halo
+
+
+def step_us(model, atoms, box_w, height, grain_d, h_paper, px, py):
+    """Predicted wall time of one step (us) on a px x py grid over a pile box_w wide and height
+    high: the busiest rank's share of the atoms, times the imbalance of two ranks, plus its ghost
+    exchange: MESSAGES_PER_DIM messages per decomposed dimension, and its halo, an interior
+    rank's faces (two per dimension cut more than once), whose atoms per unit length scale as
+    1/grain_d (a ghost layer grain_d thick of grains grain_d across)."""
+    per_atom, imbalance, latency, halo = model
+    if px * py == 1:
+        return per_atom * atoms
+    dims = (px > 1) + (py > 1)
+    faces = min(px - 1, 2) * height / py + min(py - 1, 2) * box_w / px
+    comm = MESSAGES_PER_DIM * dims * latency + halo * faces / h_paper / grain_d
+    return per_atom * atoms / (px * py) * (1 + imbalance) + comm
+
+
+def ranks(perf_json, cost_csv, lmp, work):
+    """beyond-ranks.csv: per scene and rank count (label wBOX_W-dGRAIN_D-pRANKS) the best grid's
+    step time, speed-up and efficiency; the rows check-wBOX_W-dGRAIN_D put the model beside the
+    2-rank rows of the cost table (measured_speedup)."""
+    import json
+    with open(perf_json) as f:
+        perf = json.load(f)
+    model = ranks_model(perf)
+    scenes = {}
+    for v in RANK_SCENES + [{"box_w": "34", "grain_d": "1"}]:
+        key = (v["box_w"], v["grain_d"])
+        if key not in scenes:
+            n, _, pile = setup(lmp, work, f"ranks_w{key[0]}_d{key[1]}", v)
+            scenes[key] = (n, pile)
+    h_paper = scenes[("34", "1")][1]
+    out = []
+    for v in RANK_SCENES:
+        n, pile = scenes[(v["box_w"], v["grain_d"])]
+        w, gd = float(v["box_w"]), float(v["grain_d"])
+        t1 = step_us(model, n, w, pile, gd, h_paper, 1, 1)
+        for p in RANK_COUNTS:
+            px, py = min(grids(p), key=lambda g: step_us(model, n, w, pile, gd, h_paper, *g))
+            t = step_us(model, n, w, pile, gd, h_paper, px, py)
+            out.append({"label": f"w{v['box_w']}-d{v['grain_d']}-p{p}", **v, "ngrains": n, "pile_height": f"{pile:.4g}",
+                        "ranks": p, "grid": f"{px}x{py}", "atoms_per_rank": round(n / p),
+                        "step_us": f"{t:.4g}", "speedup": f"{t1 / t:.3g}",
+                        "efficiency": f"{t1 / t / p:.3g}", "measured_speedup": ""})
+    # the check: each box_w measured on 1 and 2 ranks (the cost table's discharges)
+    with open(cost_csv) as f:
+        cost = [r for r in csv.DictReader(f) if r["phase"] == "discharge"]
+    for r2 in (r for r in cost if r["ranks"] == "2"):
+        r1 = next(r for r in cost if r["ranks"] == "1" and r["box_w"] == r2["box_w"] and
+                  r["grain_d"] == r2["grain_d"])
+        key = (r2["box_w"], r2["grain_d"])
+        if key not in scenes:
+            continue
+        n, pile = scenes[key]
+        w, gd = float(key[0]), float(key[1])
+        t1 = step_us(model, n, w, pile, gd, h_paper, 1, 1)
+        t = step_us(model, n, w, pile, gd, h_paper, 2, 1)
+        out.append({"label": f"check-w{key[0]}-d{key[1]}", "box_w": key[0], "grain_d": key[1], "ngrains": n,
+                    "pile_height": f"{pile:.4g}", "ranks": 2, "grid": "2x1",
+                    "atoms_per_rank": round(n / 2), "step_us": f"{t:.4g}",
+                    "speedup": f"{t1 / t:.3g}", "efficiency": f"{t1 / t / 2:.3g}",
+                    "measured_speedup": f"{float(r1['wall_s_per_time']) / float(r2['wall_s_per_time']):.3g}"})
+    w = csv.DictWriter(sys.stdout, list(out[0]), lineterminator="\n")
+    w.writeheader()
+    w.writerows(out)
+
+
 def main(argv):
     if not argv:
         sys.exit(__doc__)
     if argv[0] == "predict":
         return predict(argv[1], argv[2], argv[3])
+    if argv[0] == "ranks":
+        return ranks(argv[1], argv[2], argv[3], argv[4])
     w = csv.DictWriter(sys.stdout, COLUMNS, lineterminator="\n")
     w.writeheader()
     for arg in argv:

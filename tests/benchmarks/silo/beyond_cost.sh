@@ -4,7 +4,9 @@
 # for 2 time units on one rank (balance 0), then resumed from that restart to t = T once on one
 # rank and once on two (balance 1); their logs summed by beyond_cost.py into
 # docs/results/beyond-cost.csv, and the studies' core-hours predicted from it into
-# docs/results/beyond-predict.csv. Records the load average before and after each run.
+# docs/results/beyond-predict.csv, and the step time of the large scenes on 1-64 ranks predicted
+# from the benchmark (docs/results/performance.json) into docs/results/beyond-ranks.csv. Records
+# the load average before and after each run.
 #   tests/benchmarks/silo/beyond_cost.sh [BUILD_DIR]     (about 3 minutes on two idle cores)
 # Timings are only worth committing from an optimised build on an otherwise idle machine: the
 # script refuses a build directory configured as Debug or with sanitizers.
@@ -66,4 +68,7 @@ done
 python3 "$here/beyond_cost.py" "${args[@]}" > "$top/docs/results/beyond-cost.csv"
 python3 "$here/beyond_cost.py" predict "$top/docs/results/beyond-cost.csv" "$lmp" "$work/predict" \
   > "$top/docs/results/beyond-predict.csv"
-echo "beyond_cost: wrote docs/results/beyond-cost.csv and beyond-predict.csv; $(uptime)" >&2
+python3 "$here/beyond_cost.py" ranks "$top/docs/results/performance.json" \
+  "$top/docs/results/beyond-cost.csv" "$lmp" "$work/ranks" > "$top/docs/results/beyond-ranks.csv"
+echo "beyond_cost: wrote docs/results/beyond-cost.csv, beyond-predict.csv and beyond-ranks.csv;" \
+  "$(uptime)" >&2

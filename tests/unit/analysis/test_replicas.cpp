@@ -133,3 +133,15 @@ TEST(Replicas, PullsByReliability) {
   EXPECT_DOUBLE_EQ(p.unreliable_err, std::sqrt(1.5) / 2);
   EXPECT_DOUBLE_EQ(p.reliable, 0);
 }
+
+// The chance of a pull sd in a range with right errors, against chi-square quantiles: the pull
+// sd^2 (n - 1) is chi-square with n - 1 degrees of freedom, whose median at 9 dof is 8.3428.
+TEST(Replicas, PullSdChanceIsChiSquare) {
+  EXPECT_NEAR(csd::pull_sd_chance(10, 0, std::sqrt(8.342832692 / 9)), 0.5, 1e-8);
+  EXPECT_NEAR(csd::pull_sd_chance(10, 0, 1e6), 1.0, 1e-12);
+  // 2 replicas: 1 dof, P(|z| < 1) = 0.6827
+  EXPECT_NEAR(csd::pull_sd_chance(2, 0, 1), 0.682689492, 1e-8);
+  EXPECT_LT(csd::pull_sd_chance(10, 0.8, 1.25), csd::pull_sd_chance(30, 0.8, 1.25));
+  EXPECT_THROW(csd::pull_sd_chance(1, 0.8, 1.25), std::invalid_argument);
+  EXPECT_THROW(csd::pull_sd_chance(10, 1.25, 0.8), std::invalid_argument);
+}

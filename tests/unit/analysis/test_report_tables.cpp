@@ -172,3 +172,38 @@ TEST(ReportTables, PaperAndModelPlaceholders) {
     EXPECT_NE(std::string(e.what()).find("bar6 has no C_SD model"), std::string::npos);
   }
 }
+
+// A variant against the default runs: pairs by scene and seed; a pair with the same Q is the
+// same discharge; the Q shift is counted over the pairs where neither run clogged.
+TEST(ReportTables, VariantComparison) {
+  auto seeded = [](double L, long seed, bool clogged, double tmax = 100) {
+    csd::RunRow r = run("circle", 6, L, 0.3, tmax);
+    r.meta.seed = seed;
+    r.clogged = clogged;
+    return r;
+  };
+  std::vector<csd::RunRow> base = {seeded(1.6, 11, true, 3.5), seeded(3.2, 12, true, 6.3),
+                                   seeded(8, 15, false), seeded(10, 16, false),
+                                   seeded(12, 17, false)};
+  std::vector<csd::RunRow> variant = base;
+  variant[1].dFdt *= 1 + 1e-5; // the same count, the load's last digits differ: the same run
+  variant[2].Q *= 0.99;        // Q 18 -> 17.82, errors 0.18 each: pull 0.18 / 0.2546 = 0.71
+  variant[3].Q *= 0.96;        // Q 20 -> 19.2, errors 0.2: pull 0.8 / 0.2828 = 2.83
+  variant[4].Q *= 1.02;
+  variant.push_back(seeded(12, 99, false)); // no default run of that seed
+  const auto c = csd::compare_variant(variant, base);
+  EXPECT_EQ(c.same_L, (std::vector<double>{1.6, 3.2}));
+  EXPECT_DOUBLE_EQ(c.same_tmax, 6.3);
+  EXPECT_EQ(c.steady, 3u);
+  EXPECT_EQ(c.lower, 2u);
+  EXPECT_NEAR(c.rel_min, 1, 1e-9);
+  EXPECT_NEAR(c.rel_max, 4, 1e-9);
+  EXPECT_NEAR(c.pull_max, 0.8 / std::hypot(0.2, 0.2), 1e-9);
+  EXPECT_EQ(csd::same_runs_text(c), "L = 1.6 and 3.2 d, whose windows end by t = 6.3");
+  EXPECT_EQ(csd::q_shift_text(c), "Q is lower in 2 of 3 scenes where neither run clogged (by "
+                                  "1.0-4.0 %, each within 2.8 combined errors)");
+  variant[4].Q = base[4].Q * 0.98;
+  EXPECT_EQ(csd::q_shift_text(csd::compare_variant(variant, base)).substr(0, 20),
+            "Q is lower in all 3 ");
+  EXPECT_EQ(csd::same_runs_text(csd::compare_variant({variant[2]}, base)), "no run");
+}
