@@ -238,36 +238,35 @@ def ranks(perf_json, cost_csv, lmp, work):
             n, _, pile = setup(lmp, work, f"ranks_w{key[0]}_d{key[1]}", v)
             scenes[key] = (n, pile)
     h_paper = scenes[("34", "1")][1]
+
+    def row(label, box_w, grain_d, p, grid, measured=""):
+        """One row: the scene's step on `grid` (px, py) of p ranks against one rank."""
+        n, pile = scenes[(box_w, grain_d)]
+        args = (model, n, float(box_w), pile, float(grain_d), h_paper)
+        t1, t = step_us(*args, 1, 1), step_us(*args, *grid)
+        return {"label": label, "box_w": box_w, "grain_d": grain_d, "ngrains": n,
+                "pile_height": f"{pile:.4g}", "ranks": p, "grid": f"{grid[0]}x{grid[1]}",
+                "atoms_per_rank": round(n / p), "step_us": f"{t:.4g}", "speedup": f"{t1 / t:.3g}",
+                "efficiency": f"{t1 / t / p:.3g}", "measured_speedup": measured}
+
     out = []
     for v in RANK_SCENES:
         n, pile = scenes[(v["box_w"], v["grain_d"])]
-        w, gd = float(v["box_w"]), float(v["grain_d"])
-        t1 = step_us(model, n, w, pile, gd, h_paper, 1, 1)
+        args = (model, n, float(v["box_w"]), pile, float(v["grain_d"]), h_paper)
         for p in RANK_COUNTS:
-            px, py = min(grids(p), key=lambda g: step_us(model, n, w, pile, gd, h_paper, *g))
-            t = step_us(model, n, w, pile, gd, h_paper, px, py)
-            out.append({"label": f"w{v['box_w']}-d{v['grain_d']}-p{p}", **v, "ngrains": n, "pile_height": f"{pile:.4g}",
-                        "ranks": p, "grid": f"{px}x{py}", "atoms_per_rank": round(n / p),
-                        "step_us": f"{t:.4g}", "speedup": f"{t1 / t:.3g}",
-                        "efficiency": f"{t1 / t / p:.3g}", "measured_speedup": ""})
+            grid = min(grids(p), key=lambda g: step_us(*args, *g))
+            out.append(row(f"w{v['box_w']}-d{v['grain_d']}-p{p}", v["box_w"], v["grain_d"], p,
+                           grid))
     # the check: each box_w measured on 1 and 2 ranks (the cost table's discharges)
     with open(cost_csv) as f:
         cost = [r for r in csv.DictReader(f) if r["phase"] == "discharge"]
     for r2 in (r for r in cost if r["ranks"] == "2"):
         r1 = next(r for r in cost if r["ranks"] == "1" and r["box_w"] == r2["box_w"] and
                   r["grain_d"] == r2["grain_d"])
-        key = (r2["box_w"], r2["grain_d"])
-        if key not in scenes:
-            continue
-        n, pile = scenes[key]
-        w, gd = float(key[0]), float(key[1])
-        t1 = step_us(model, n, w, pile, gd, h_paper, 1, 1)
-        t = step_us(model, n, w, pile, gd, h_paper, 2, 1)
-        out.append({"label": f"check-w{key[0]}-d{key[1]}", "box_w": key[0], "grain_d": key[1], "ngrains": n,
-                    "pile_height": f"{pile:.4g}", "ranks": 2, "grid": "2x1",
-                    "atoms_per_rank": round(n / 2), "step_us": f"{t:.4g}",
-                    "speedup": f"{t1 / t:.3g}", "efficiency": f"{t1 / t / 2:.3g}",
-                    "measured_speedup": f"{float(r1['wall_s_per_time']) / float(r2['wall_s_per_time']):.3g}"})
+        if (r2["box_w"], r2["grain_d"]) in scenes:
+            measured = float(r1["wall_s_per_time"]) / float(r2["wall_s_per_time"])
+            out.append(row(f"check-w{r2['box_w']}-d{r2['grain_d']}", r2["box_w"], r2["grain_d"],
+                           2, (2, 1), f"{measured:.3g}"))
     w = csv.DictWriter(sys.stdout, list(out[0]), lineterminator="\n")
     w.writeheader()
     w.writerows(out)
