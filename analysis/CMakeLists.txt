@@ -6,17 +6,23 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 
-# The scene's shapes (inputs/shapes.tsv) built into the library: csd needs no file at run time,
-# and editing the file reconfigures and rebuilds.
-set(SILO_SHAPES_FILE ${PROJECT_SOURCE_DIR}/inputs/shapes.tsv)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_SHAPES_FILE})
-file(READ ${SILO_SHAPES_FILE} SILO_SHAPES_TSV)
-configure_file(src/shapes_data.cpp.in shapes_data.cpp @ONLY)
-# The same for the scene's thresholds (inputs/thresholds.tsv).
-set(SILO_THRESHOLDS_FILE ${PROJECT_SOURCE_DIR}/inputs/thresholds.tsv)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_THRESHOLDS_FILE})
-file(READ ${SILO_THRESHOLDS_FILE} SILO_THRESHOLDS_TSV)
-configure_file(src/thresholds_data.cpp.in thresholds_data.cpp @ONLY)
+# The scene's definition files (inputs/shapes.tsv, thresholds.tsv, series.tsv) built into the
+# library as the constant `symbol`: csd needs no file at run time, and editing a file
+# reconfigures and rebuilds.
+function(silo_builtin_tsv name symbol)
+  set(file ${PROJECT_SOURCE_DIR}/inputs/${name}.tsv)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(READ ${file} SILO_TSV_TEXT)
+  if(SILO_TSV_TEXT MATCHES "[)]silo_tsv")
+    message(FATAL_ERROR "${file} holds ')silo_tsv', the end of the string csd embeds it in.")
+  endif()
+  set(SILO_TSV_NAME ${name})
+  set(SILO_TSV_SYMBOL ${symbol})
+  configure_file(src/builtin_tsv.cpp.in ${name}_data.cpp @ONLY)
+endfunction()
+silo_builtin_tsv(shapes kBuiltinShapesTsv)
+silo_builtin_tsv(thresholds kBuiltinThresholdsTsv)
+silo_builtin_tsv(series kBuiltinSeriesTsv)
 # The silo's width: in.silo's paper_box_w (the paper's scenes), read from the input itself.
 set(SILO_IN_SILO ${PROJECT_SOURCE_DIR}/inputs/in.silo)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SILO_IN_SILO})
@@ -44,6 +50,9 @@ add_library(csd STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/shapes_data.cpp
   src/thresholds.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/thresholds_data.cpp
+  src/columns.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/series_data.cpp
+  src/tsv.cpp
   src/csdfit.cpp
   src/table.cpp
   src/plot.cpp

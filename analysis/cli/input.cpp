@@ -85,7 +85,7 @@ Loaded load(const InputOptions &a, const std::string &file) {
     so.time = "time";
     so.count = "count";
     so.mass.clear();
-    if (so.force == "f_obs[2]") so.force = "fy";
+    if (so.force == csd::series_column("force")) so.force = "fy";
   }
   std::string title;
   Loaded l;
@@ -116,7 +116,7 @@ std::optional<double> time_step(const InputOptions &a, const csd::Table &t,
   if (a.series.dt || a.dump) return a.series.dt;
   const std::size_t cs = t.find_name("TimeStep");
   std::size_t ct = t.columns.size();
-  for (const char *n : {"v_time", "v_t", "time", "Time"})
+  for (const auto &n : csd::time_column_names())
     if (ct == t.columns.size()) ct = t.find_name(n);
   if (!a.series.time.empty()) ct = t.find(a.series.time, file);
   if (cs < t.columns.size() && ct < t.columns.size() && t.rows() >= 2 &&

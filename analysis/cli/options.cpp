@@ -3,6 +3,7 @@
 
 #include "csd/avetime.h"
 #include "csd/errors.h"
+#include "csd/series.h"
 #include "csd/shapes.h"
 
 #include <cmath>
@@ -103,8 +104,8 @@ void add_input_options(CLI::App *app, InputOptions &a) {
       ->required();
   app->add_flag("--dump", a.dump, "the files are dump custom text files (also .gz)");
   app->add_option("--time", a.series.time,
-                  "time column, header name or 1-based index (default: v_time, v_t, time or Time; "
-                  "or TimeStep x --dt)");
+                  "time column, header name or 1-based index (default: " + csd::time_column_text() +
+                      "; or TimeStep x --dt)");
   app->add_option("--count", a.series.count, "cumulative discharged-grain column (name or index)")
       ->capture_default_str();
   app->add_option("--mass", a.series.mass,

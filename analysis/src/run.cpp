@@ -110,7 +110,7 @@ void grains_from_title(const std::string &title, SeriesOptions &opt, bool mass_g
                        (key == "grain_mass" ? "; give --mass-per-grain instead." : "."));
     if (key == "grain_mass" && !per_grain_given && std::fabs(x / kGrainMass - 1) > 1e-12)
       opt.mass_per_grain = x;
-    if (key == "dispersity" && x > 0 && !mass_given) opt.mass = kMassColumn;
+    if (key == "dispersity" && x > 0 && !mass_given) opt.mass = series_column("mass");
   }
 }
 

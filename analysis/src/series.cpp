@@ -43,12 +43,25 @@ void too_few_points(const std::string &path, std::size_t points, double t0) {
 
 } // namespace detail
 
+const std::vector<std::string> &time_column_names() {
+  static const std::vector<std::string> names = {series_column("time"), "v_t", "time", "Time"};
+  return names;
+}
+
+std::string time_column_text() {
+  const auto &n = time_column_names();
+  std::string out;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == n.size() ? " or " : ", ") + n[i];
+  return out;
+}
+
 namespace {
 std::size_t time_column(const Table &t, const SeriesOptions &opt, const std::string &path,
                         bool &from_steps) {
   from_steps = false;
   if (!opt.time.empty()) return t.find(opt.time, path);
-  for (const char *name : {"v_time", "v_t", "time", "Time"}) {
+  for (const auto &name : time_column_names()) {
     const std::size_t c = t.find_name(name);
     if (c < t.columns.size()) return c;
   }
@@ -60,8 +73,9 @@ std::size_t time_column(const Table &t, const SeriesOptions &opt, const std::str
     }
   }
   throw ParseError(path, 0,
-                   "no time column (v_time, v_t, time or Time) found; name it with --time, or "
-                   "give --dt to use TimeStep times the time step.");
+                   "no time column (" + time_column_text() +
+                       ") found; name it with --time, or give --dt to use TimeStep times the "
+                       "time step.");
 }
 } // namespace
 

@@ -2,6 +2,7 @@
 
 #include "csd/errors.h"
 #include "csd/run.h"
+#include "csd/tsv.h"
 
 #include <algorithm>
 #include <charconv>
@@ -14,14 +15,14 @@
 namespace csd {
 
 namespace detail {
-extern const char kBuiltinShapesTsv[]; // inputs/shapes.tsv as configured (shapes_data.cpp.in)
+extern const char kBuiltinShapesTsv[]; // inputs/shapes.tsv as configured (builtin_tsv.cpp.in)
 }
 
 namespace {
 
-constexpr const char *kColumns[] = {"name",   "style", "width",   "height", "paper",  "label",
-                                    "table1", "exp",   "exp_err", "sim",    "sim_err"};
-constexpr std::size_t kNColumns = std::size(kColumns);
+const std::vector<std::string> kColumns = {"name",    "style", "width",  "height",
+                                           "paper",   "label", "table1", "exp",
+                                           "exp_err", "sim",   "sim_err"};
 
 constexpr const char *kBegin =
     "# ---- shape table: generated from inputs/shapes.tsv (csd shapes --in-silo "
@@ -64,17 +65,6 @@ std::pair<std::vector<std::string>, std::vector<std::string>> names_by_paper(con
 
 } // namespace
 
-std::vector<std::string> split_tabs(const std::string &line) {
-  std::vector<std::string> out;
-  std::size_t from = 0;
-  for (;;) {
-    const auto tab = line.find('\t', from);
-    out.push_back(line.substr(from, tab - from));
-    if (tab == std::string::npos) return out;
-    from = tab + 1;
-  }
-}
-
 const Shape *ShapeTable::find(const std::string &name) const {
   const auto it =
       std::find_if(shapes.begin(), shapes.end(), [&](const Shape &s) { return s.name == name; });
@@ -85,26 +75,11 @@ ShapeTable parse_shapes(std::istream &in, const std::string &source) {
   ShapeTable t;
   t.source = source;
   std::set<int> rows;
-  std::string line;
-  bool header = false;
-  for (std::size_t no = 1; std::getline(in, line); ++no) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto f = split_tabs(line);
-    if (!header) {
-      if (!std::equal(f.begin(), f.end(), std::begin(kColumns), std::end(kColumns)))
-        throw ParseError(source, no,
-                         "the header is not the tab-separated columns name style width height "
-                         "paper label table1 exp exp_err sim sim_err.");
-      header = true;
-      continue;
-    }
+  for (const auto &row : read_tsv(in, source, kColumns)) {
+    const auto &f = row.fields;
     const auto bad = [&](const std::string &what) {
-      return ParseError(source, no, "the shape " + quote_text(f[0]) + " " + what + ".");
+      return ParseError(source, row.line, "the shape " + quote_text(f[0]) + " " + what + ".");
     };
-    if (f.size() != kNColumns)
-      throw ParseError(source, no,
-                       "the row has " + std::to_string(f.size()) + " tab-separated fields, not " +
-                           std::to_string(kNColumns) + ".");
     Shape s;
     s.name = f[0];
     s.style = f[1];

@@ -2,6 +2,7 @@
 
 #include "csd/errors.h"
 #include "csd/shapes.h"
+#include "csd/tsv.h"
 
 #include <algorithm>
 #include <charconv>
@@ -19,8 +20,7 @@ extern const char kBuiltinThresholdsTsv[]; // inputs/thresholds.tsv as configure
 
 namespace {
 
-constexpr const char *kColumns[] = {"name", "value", "unit", "meaning"};
-constexpr std::size_t kNColumns = std::size(kColumns);
+const std::vector<std::string> kColumns = {"name", "value", "unit", "meaning"};
 
 // A threshold of the file: its name, whether its value is a fraction (in (0, 1), else > 0), and
 // the member of Thresholds that holds it.
@@ -53,22 +53,9 @@ Thresholds parse_thresholds(std::istream &in, const std::string &source) {
   Thresholds t;
   t.source = source;
   std::set<std::string> seen;
-  std::string line;
-  bool header = false;
-  for (std::size_t no = 1; std::getline(in, line); ++no) {
-    if (line.empty() || line[0] == '#') continue;
-    const auto f = split_tabs(line);
-    if (!header) {
-      if (!std::equal(f.begin(), f.end(), std::begin(kColumns), std::end(kColumns)))
-        throw ParseError(source, no,
-                         "the header is not the tab-separated columns name value unit meaning.");
-      header = true;
-      continue;
-    }
-    if (f.size() != kNColumns)
-      throw ParseError(source, no,
-                       "the row has " + std::to_string(f.size()) + " tab-separated fields, not " +
-                           std::to_string(kNColumns) + ".");
+  for (const auto &row : read_tsv(in, source, kColumns)) {
+    const auto &f = row.fields;
+    const std::size_t no = row.line;
     const auto known = std::find_if(std::begin(kKnown), std::end(kKnown),
                                     [&](const Known &k) { return f[0] == k.name; });
     if (known == std::end(kKnown))

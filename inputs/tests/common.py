@@ -15,6 +15,14 @@ IN_SILO = os.path.join(INPUTS, "in.silo")
 SWEEP = os.path.join(INPUTS, "sweep")
 
 SHAPES_TSV = os.path.join(INPUTS, "shapes.tsv")
+SERIES_TSV = os.path.join(INPUTS, "series.tsv")
+
+
+def read_tsv(path):
+    """A definition file of inputs/ (tab separated, '#' comments) as a list of dicts."""
+    with open(path) as f:
+        rows = [l.rstrip("\n").split("\t") for l in f if l.strip() and not l.startswith("#")]
+    return [dict(zip(rows[0], r)) for r in rows[1:]]
 
 
 def scene_default(name):
@@ -30,22 +38,28 @@ def scene_default(name):
 def read_shapes(path=SHAPES_TSV, **scene):
     """The shapes file: name -> (in.silo style, envelope width, envelope height), its LAMMPS
     expressions evaluated at the scene variables given (the others at in.silo's defaults)."""
-    with open(path) as f:
-        rows = [l.rstrip("\n").split("\t") for l in f if l.strip() and not l.startswith("#")]
-
     def value(expr):
         for var in re.findall(r"\$\{(\w+)\}", expr):
             expr = expr.replace("${" + var + "}", repr(scene.get(var, scene_default(var))))
         return float(eval(expr.replace("^", "**"), {"__builtins__": {}, "sqrt": math.sqrt}))
 
-    shapes = {}
-    for r in rows[1:]:
-        d = dict(zip(rows[0], r))
-        shapes[d["name"]] = (d["style"], value(d["width"]), value(d["height"]))
-    return shapes
+    return {d["name"]: (d["style"], value(d["width"]), value(d["height"])) for d in read_tsv(path)}
 
 
 SHAPES = read_shapes()  # every shape of inputs/shapes.tsv at in.silo's defaults
+
+
+def series_header(obstacle=True):
+    """The column names of in.silo's series (inputs/series.tsv): TimeStep, then the columns,
+    the obstacle's as their stand-ins when there is no obstacle."""
+    return ["TimeStep"] + [d["column"] if obstacle or d["none"] == "-" else d["none"]
+                           for d in read_tsv(SERIES_TSV)]
+
+
+# role -> the series' column name and its position in a row (inputs/series.tsv, after
+# TimeStep): COLUMN["count"] is "f_out[1]", COL["count"] is 2
+COLUMN = {d["role"]: d["column"] for d in read_tsv(SERIES_TSV)}
+COL = {role: series_header().index(name) for role, name in COLUMN.items()}
 
 
 def find_lmp():

@@ -24,7 +24,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Checks, IN_SILO, find_lmp, read_dump, read_kv, read_series, run, workdir  # noqa: E402
+from common import (COL, Checks, IN_SILO, find_lmp, read_dump, read_kv, read_series, run,  # noqa: E402
+                    workdir)
 
 NGRAINS, TMAX, YEXIT = 200, 6.0, 0.0
 # a 20 d wide silo: the 200 grains stand 10 d high, burying the bar (3.2 to 4.2 d) under 6 d;
@@ -122,19 +123,22 @@ def main():
     _, _, a = read_series(os.path.join(d1, "scene.series.txt"))
     _, _, b = read_series(os.path.join(d2, "scene.series.txt"))
     after = [(x, y) for x, y in zip(a, b) if x[0] > step]
+    T, N, M = COL["time"], COL["count"], COL["mass"]
+    F = [COL["force_x"], COL["force"], COL["torque"]]
     c.check(len(a) == len(b) and [x[0] for x in a] == [y[0] for y in b] and after,
-            f"series: the same {len(a)} rows from step 0 to t = {a[-1][1]:g} "
+            f"series: the same {len(a)} rows from step 0 to t = {a[-1][T]:g} "
             f"({len(after)} after the restart)")
-    c.check(all(x[2] == y[2] and x[3] == y[3] for x, y in after),
+    c.check(all(x[N] == y[N] and x[M] == y[M] for x, y in after),
             f"after the restart on {q} rank(s): the count and its mass equal R1's at all "
-            f"{len(after)} rows (R1 ends with {a[-1][2]:g} counted)")
+            f"{len(after)} rows (R1 ends with {a[-1][N]:g} counted)")
     # the first rows after the restart: only the summation order differs (a grain's force is
     # summed over its contacts in rank order), so the obstacle's force agrees to round-off
     # before the flow amplifies it (measured: below 1e-9 relative over a tenth of a time unit)
     f1 = after[0]
-    c.check(f1[0][5] < -1 and
-            all(abs(f1[0][k] - f1[1][k]) <= 1e-9 * (1 + abs(f1[0][k])) for k in (4, 5, 6)),
-            f"first row after the restart: obstacle Fx Fy Tz {f1[0][4:7]} vs {f1[1][4:7]}")
+    c.check(f1[0][COL["force"]] < -1 and
+            all(abs(f1[0][k] - f1[1][k]) <= 1e-9 * (1 + abs(f1[0][k])) for k in F),
+            f"first row after the restart: obstacle Fx Fy Tz {[f1[0][k] for k in F]} vs "
+            f"{[f1[1][k] for k in F]}")
     k1 = nothing_lost(c, d1, "R1")
     k2 = nothing_lost(c, d2, "R2")
     c.check(k1["counted"] == k2["counted"] and k1["status"] == k2["status"],

@@ -11,14 +11,14 @@ soft grains, W = 6, L = 3.2, tmax = 4 (two chunks). Checks, per case:
     the exit is W (to 1e-9) and is centred at x = 17; the obstacle (type 3) has its lowest
     envelope point L above the exit plane (to 1e-9), the envelope width and height of the
     shape and is centred at x = 17; none has no obstacle grain; no lid grain (type 4) left;
-  - scene.series.txt: the header names the scene, the columns are TimeStep v_time f_out[1]
-    f_out[2] + 4 obstacle columns (f_obs[1..4]; v_noobs_* for none, all zero) + v_hsurf (the
-    free surface above the obstacle's top: never rising by a grain; at the opening, obstacle
-    top + v_hsurf is the same pile top in every scene to 1.5 d, and an obstacle with v_hsurf 0
-    reaches above it), the first row
+  - scene.series.txt: the header names the scene, the columns are those of inputs/series.tsv
+    after TimeStep (for none the obstacle's stand-ins, all zero); the surface column (the free
+    surface above the obstacle's top) never rises by a grain, and at the opening obstacle top +
+    surface is the same pile top in every scene to 1.5 d (an obstacle with surface 0 reaches
+    above it); the first row
     is step 0 at time 0 with nothing counted, time = step*dt, rows every tout = 0.1, the
     count never decreases and grains have left (count > 0) by the end;
-  - grains touch the obstacle (f_obs[4] > 0 with a non-zero force) unless none;
+  - grains touch the obstacle (contacts > 0 with a non-zero force) unless none;
   - with profiles on (circle, triangle, none): the load profile (not for none) and the exit
     profile, one block per tprof with the asked bins; without: no such files.
 Runtime: about 35 s of CPU on one core. Work files go to a temporary directory ($SILO_TEST_TMP),
@@ -29,8 +29,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import (Checks, IN_SILO, SHAPES, find_lmp, read_dump, read_kv,  # noqa: E402
-                    read_series, run, workdir)
+from common import (COL, Checks, IN_SILO, SHAPES, find_lmp, read_dump, read_kv,  # noqa: E402
+                    read_series, run, series_header, workdir)
 
 W, L, YEXIT, XEXIT = 6, 3.2, 0.0, 17.0
 TOL = 1e-9
@@ -84,7 +84,7 @@ def check_profiles(c, d, shape, style):
 def main():
     lmp = find_lmp()
     c = Checks("test_scene_shapes")
-    surface = {}  # name -> (obstacle top, v_hsurf at the opening)
+    surface = {}  # name -> (obstacle top, surface height at the opening)
     root = workdir("silo-shapes-")
     c.cleanup.append(root)
     print(f"work directory {root}; LAMMPS {lmp}")
@@ -141,29 +141,29 @@ def main():
                     f"{name}: centred at x = {0.5 * (xl + xh):.12g}")
 
         header, cols, rows = read_series(os.path.join(d, "scene.series.txt"))
-        want = ["TimeStep", "v_time", "f_out[1]", "f_out[2]"] + (
-            ["v_noobs_fx", "v_noobs_fy", "v_noobs_tz", "v_noobs_nc"] if style == "none"
-            else ["f_obs[1]", "f_obs[2]", "f_obs[3]", "f_obs[4]"]) + ["v_hsurf"]
+        want = series_header(obstacle=style != "none")
         c.check(cols == want, f"{name}: series columns {' '.join(cols or [])}")
         fields = " ".join(f"{k}={v}" for k, v in ({"bar_thick": "1", "ell_centres": "0"} |
                                                    extra).items())
         c.check(f"shape={shape} W={W:g} L={L:g}" in header[0] and "t0=0" in header[0] and
                 f" {fields} " in header[0],
                 f"{name}: series header names the scene, {fields} and t0")
-        c.check(rows and rows[0][0] == 0 and rows[0][1] == 0 and rows[0][2] == 0,
+        T, N, H = COL["time"], COL["count"], COL["surface"]
+        FX, FY, NC = COL["force_x"], COL["force"], COL["contacts"]
+        c.check(rows and rows[0][0] == 0 and rows[0][T] == 0 and rows[0][N] == 0,
                 f"{name}: first row is the opening (step 0, time 0, 0 counted)")
         dt = float(header[0].split(" dt=")[1].split()[0])
-        steps_ok = all(abs(r[1] - r[0] * dt) < 1e-9 for r in rows)
-        spacing = {round(rows[i + 1][1] - rows[i][1], 9) for i in range(len(rows) - 1)}
-        c.check(steps_ok and spacing == {0.1} and abs(rows[-1][1] - 4) < 1e-9,
+        steps_ok = all(abs(r[T] - r[0] * dt) < 1e-9 for r in rows)
+        spacing = {round(rows[i + 1][T] - rows[i][T], 9) for i in range(len(rows) - 1)}
+        c.check(steps_ok and spacing == {0.1} and abs(rows[-1][T] - 4) < 1e-9,
                 f"{name}: {len(rows)} rows, time = step*dt, every 0.1, last at t = "
-                f"{rows[-1][1]:g}")
-        counts = [r[2] for r in rows]
+                f"{rows[-1][T]:g}")
+        counts = [r[N] for r in rows]
         c.check(all(b >= a for a, b in zip(counts, counts[1:])) and counts[-1] > 0,
                 f"{name}: discharge started: {counts[-1]:g} grains out, count never decreases")
         # the free surface above the obstacle's top only comes down (within a grain's rattling)
         # as the silo discharges; its height at the opening is compared across the scenes below
-        hs = [r[8] for r in rows]
+        hs = [r[H] for r in rows]
         c.check(hs and all(b <= a + 1 for a, b in zip(hs, hs[1:])),
                 f"{name}: free surface {hs[0]:.4g} above the obstacle's top at the opening, "
                 f"{hs[-1]:.4g} at the end, never rising by a grain" if hs else
@@ -172,16 +172,18 @@ def main():
             surface[name] = (YEXIT + 0.5 if style == "none" else hi, hs[0])
         check_profiles(c, d, shape, style)
         if style == "none":
-            c.check(all(r[4:8] == [0, 0, 0, 0] for r in rows), f"{name}: obstacle columns 0")
+            stand_ins = [i for i, n in enumerate(cols) if n not in series_header()]
+            c.check(stand_ins and all(r[i] == 0 for r in rows for i in stand_ins),
+                    f"{name}: obstacle columns {stand_ins} 0")
         else:
-            touched = [r for r in rows if r[7] > 0 and (r[4] != 0 or r[5] != 0)]
+            touched = [r for r in rows if r[NC] > 0 and (r[FX] != 0 or r[FY] != 0)]
             c.check(bool(touched), f"{name}: grains touch the obstacle and push it in "
-                    f"{len(touched)} of {len(rows)} rows (first: F = ({touched[0][4]:.4g}, "
-                    f"{touched[0][5]:.4g}), {touched[0][7]:g} in contact)" if touched else
+                    f"{len(touched)} of {len(rows)} rows (first: F = ({touched[0][FX]:.4g}, "
+                    f"{touched[0][FY]:.4g}), {touched[0][NC]:g} in contact)" if touched else
                     f"{name}: no grain ever touches the obstacle")
-    # Every scene holds the same grains, so the pile's top (obstacle top + v_hsurf, where the
-    # pile covers the obstacle) is the same to within what the obstacle displaces (1.5 d), and
-    # where v_hsurf is 0 the obstacle reaches above that top.
+    # Every scene holds the same grains, so the pile's top (obstacle top + surface height, where
+    # the pile covers the obstacle) is the same to within what the obstacle displaces (1.5 d),
+    # and where the height is 0 the obstacle reaches above that top.
     covered = sorted(top + h for top, h in surface.values() if h > 0)
     if covered:
         pile = covered[len(covered) // 2]

@@ -22,7 +22,8 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import IN_SILO, Checks, find_lmp, read_dump, read_series, run, workdir  # noqa: E402
+from common import (COLUMN, IN_SILO, Checks, find_lmp, read_dump, read_series, run,  # noqa: E402
+                    workdir)
 
 W, L = 6, 6.3
 TOL = 1e-9
@@ -122,7 +123,7 @@ def half_run(c, exe, root):
     c.check("box_w=34 grain_d=0.5 dispersity=0 " in header[0], "grain_d 0.5: the title names "
             "box_w, grain_d and dispersity")
     last = rows[-1]
-    n, m = last[cols.index("f_out[1]")], last[cols.index("f_out[2]")]
+    n, m = last[cols.index(COLUMN["count"])], last[cols.index(COLUMN["mass"])]
     c.check(n > 0 and abs(m / n - math.pi / 6 * 0.125) < 1e-12,
             f"grain_d 0.5: counted mass per grain {m / n if n else 0:.12g} == pi/48")
 

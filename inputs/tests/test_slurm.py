@@ -29,7 +29,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import REPO, Checks, find_lmp, read_kv, read_series, workdir  # noqa: E402
+from common import COL, REPO, Checks, find_lmp, read_kv, read_series, workdir  # noqa: E402
 
 SKIP = 77
 SBATCH = os.path.join(REPO, "inputs", "slurm.sbatch")
@@ -274,10 +274,10 @@ def continued(c, runs, name, label):
     header, _, rows = read_series(os.path.join(runs, name, "scene.series.txt"))
     steps = [int(r[0]) for r in rows]
     c.check(bool(rows) and steps[0] == 0 and len({b - a for a, b in zip(steps, steps[1:])}) == 1
-            and all(b[2] >= a[2] for a, b in zip(rows, rows[1:]))
+            and all(b[COL["count"]] >= a[COL["count"]] for a, b in zip(rows, rows[1:]))
             and sum(h.startswith("# Time-averaged") for h in header) == 1,
             f"{label}: one continuous series, {len(rows)} rows every {steps[1] - steps[0]} steps "
-            f"to t = {rows[-1][1] if rows else '?'}, counts never decreasing")
+            f"to t = {rows[-1][COL['time']] if rows else '?'}, counts never decreasing")
 
 
 def run_grid(c, cl, root, lmp, csd):

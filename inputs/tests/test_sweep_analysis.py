@@ -16,7 +16,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Checks, SWEEP, workdir  # noqa: E402
+from common import COL, Checks, SWEEP, series_header, workdir  # noqa: E402
 
 RATE, DFDT, TOUT, ROWS = 8.0, -2.0, 0.1, 1000
 
@@ -26,10 +26,16 @@ def fake_scene(runs, name, seed):
     os.makedirs(d)
     with open(os.path.join(d, "scene.series.txt"), "w") as f:
         f.write(f"# SiloCSD scene shape=circle W=6 L=7.9 seed={seed} ngrains=1900\n")
-        f.write("# TimeStep v_time f_out[1] f_out[2] f_obs[1] f_obs[2] f_obs[3] f_obs[4] v_hsurf\n")
+        f.write("# " + " ".join(series_header()) + "\n")
         for i in range(ROWS):
             t = i * TOUT
-            f.write(f"{i} {t:.6g} {RATE * t:.10g} 0 0 {-300 - DFDT * t:.10g} 0 10 {40 - t * 0.02:.6g}\n")
+            value = {"time": f"{t:.6g}", "count": f"{RATE * t:.10g}",
+                     "force": f"{-300 - DFDT * t:.10g}", "contacts": "10",
+                     "surface": f"{40 - t * 0.02:.6g}"}
+            row = [str(i)] + ["0"] * len(COL)
+            for role, v in value.items():
+                row[COL[role]] = v
+            f.write(" ".join(row) + "\n")
     with open(os.path.join(d, "scene.done"), "w") as f:
         f.write("status=empty\ntime=100\ncounted=800\nremaining=1100\nsegments=1\n")
 

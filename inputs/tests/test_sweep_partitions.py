@@ -18,8 +18,8 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import (Checks, IN_SILO, SWEEP, find_lmp, read_kv, read_series,  # noqa: E402
-                    workdir)
+from common import (COL, Checks, IN_SILO, SWEEP, find_lmp, read_kv, read_series,  # noqa: E402
+                    series_header, workdir)
 
 ROWS = [(1, "triangle", "6", "3.2", 11), (2, "none", "6", "0", 12)]
 VARS = "ngrains=200 tmax=6"
@@ -75,11 +75,12 @@ def main():
         c.check(done.get("status") == "maxtime" and float(done["time"]) == 6,
                 f"{name}: status {done.get('status')} at t = {done.get('time')}")
         header, cols, rows = read_series(os.path.join(d, "scene.series.txt"))
-        c.check(f"shape={sh} W={W} L={L} seed={seed}" in header[0] and len(cols) == 9,  # with v_hsurf
+        T, N = COL["time"], COL["count"]
+        c.check(f"shape={sh} W={W} L={L} seed={seed}" in header[0] and cols == series_header(),
                 f"{name}: series header of this scene, {len(cols)} columns")
-        c.check(rows[0][0] == 0 and abs(rows[-1][1] - 6) < 1e-9 and len(rows) == 61
-                and rows[-1][2] > 0 and int(float(done["counted"])) == int(rows[-1][2]),
-                f"{name}: {len(rows)} rows to t = {rows[-1][1]:g}, {rows[-1][2]:g} grains out "
+        c.check(rows[0][0] == 0 and abs(rows[-1][T] - 6) < 1e-9 and len(rows) == 61
+                and rows[-1][N] > 0 and int(float(done["counted"])) == int(rows[-1][N]),
+                f"{name}: {len(rows)} rows to t = {rows[-1][T]:g}, {rows[-1][N]:g} grains out "
                 "(= scene.done)")
         c.check(all(os.path.exists(os.path.join(d, f)) for f in
                     ("scene.log", "scene.frozen.txt", "scene.final.txt", "scene.args")),

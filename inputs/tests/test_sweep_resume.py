@@ -22,7 +22,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Checks, SWEEP, find_lmp, read_kv, read_series, workdir  # noqa: E402
+from common import COL, Checks, SWEEP, find_lmp, read_kv, read_series, workdir  # noqa: E402
 
 SCENE = "circle_W6_L3.2_s3"
 VARS = "ngrains=300 tmax=16 tchunk=4"
@@ -178,9 +178,10 @@ def main():
     c.check(blocks == 1 and len(gaps) == 1 and steps[0] == 0,
             f"R2 series: one header block, {len(rows)} rows from step 0 every {gaps} steps "
             "(no repeated or missing row)")
-    c.check(all(abs(r[1] - r[0] * dt) < 1e-9 for r in rows) and abs(rows[-1][1] - 16) < 1e-6,
-            f"R2 series: time = step*dt, ends at t = {rows[-1][1]:g}")
-    c.check(all(b[2] >= a[2] for a, b in zip(rows, rows[1:])),
+    T, N = COL["time"], COL["count"]
+    c.check(all(abs(r[T] - r[0] * dt) < 1e-9 for r in rows) and abs(rows[-1][T] - 16) < 1e-6,
+            f"R2 series: time = step*dt, ends at t = {rows[-1][T]:g}")
+    c.check(all(b[N] >= a[N] for a, b in zip(rows, rows[1:])),
             "R2 series: the count never decreases (carried across the resumes)")
     c.check(not os.path.exists(os.path.join(d2, "scene.series.part.txt"))
             and not os.path.exists(os.path.join(d2, "scene.lock")),

@@ -119,10 +119,9 @@ RunMeta meta_from_title(const std::string &title, RunMeta fallback);
 // grain_mass= (the mean grain mass, rho d^3) becomes opt.mass_per_grain unless `per_grain_given`
 // (and unless it is pi/6 to 12 digits, so the paper's scenes keep kGrainMass exactly); with
 // dispersity= above 0 the grains differ in mass, so M(t) is read from the mass column
-// kMassColumn (the mass the outflow counted) unless `mass_given`. Q_mass is then the mass flow
-// and Q that over the mean grain mass. A title without these fields leaves opt unchanged.
-// Throws InputError for a field that does not parse.
-constexpr const char *kMassColumn = "f_out[2]";
+// of role mass (csd/columns.h: the mass the outflow counted) unless `mass_given`. Q_mass is then
+// the mass flow and Q that over the mean grain mass. A title without these fields leaves opt
+// unchanged. Throws InputError for a field that does not parse.
 void grains_from_title(const std::string &title, SeriesOptions &opt, bool mass_given,
                        bool per_grain_given);
 

@@ -9,6 +9,7 @@
 // exact negative of the slope of the raw column when s = -1: no information is lost.
 #pragma once
 
+#include "csd/columns.h"
 #include "csd/lines.h"
 
 #include <optional>
@@ -39,14 +40,20 @@ struct Series {
   bool has_force = true;
 };
 
+// The names a time column is looked for by when none is given, in order: in.silo's, then v_t,
+// time and Time; and the same as text ("v_time, v_t, time or Time") for messages.
+const std::vector<std::string> &time_column_names();
+std::string time_column_text();
+
 struct SeriesOptions {
-  std::string time; // column name or 1-based index; empty = auto (v_time, v_t, time, Time)
-  std::string count = "f_out[1]";  // cumulative grains counted
-  std::string mass;                // cumulative mass column; when set, used instead of count * mass
-  std::string force = "f_obs[2]";  // obstacle force component; "none" for flow rate only
-  std::string surface = "v_hsurf"; // free-surface height above the obstacle; used if present,
-                                   // "none" ignores it
-  std::optional<double> dt;        // time per TimeStep when there is no time column
+  // The defaults are in.silo's columns (inputs/series.tsv, csd/columns.h).
+  std::string time; // column name or 1-based index; empty = auto (time_column_names())
+  std::string count = series_column("count"); // cumulative grains counted
+  std::string mass; // cumulative mass column; when set, used instead of count * mass
+  std::string force = series_column("force");     // obstacle force component; "none" for none
+  std::string surface = series_column("surface"); // free-surface height above the obstacle;
+                                                  // used if present, "none" ignores it
+  std::optional<double> dt;                       // time per TimeStep when there is no time column
   double mass_per_grain = kGrainMass;
   std::optional<double> t0; // exit opening; default: the first row
   int force_sign = 0;       // 0 = automatic (see above), else +1 or -1

@@ -51,9 +51,6 @@ std::string shapes_lammps(const ShapeTable &t);
 // shapes_lammps(t); InputError if it lacks either marker (path names it in the message).
 std::string splice_lammps(const std::string &in_silo, const ShapeTable &t, const std::string &path);
 
-// The fields of a line of a tab-separated file (inputs/shapes.tsv, inputs/thresholds.tsv).
-std::vector<std::string> split_tabs(const std::string &line);
-
 // The text with its generated block, from the line `begin` to the next line `end`, replaced by
 // `block` (which holds both lines); InputError naming path and `what` (the block, e.g. "shape
 // table") if it lacks either line.

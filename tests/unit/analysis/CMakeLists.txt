@@ -21,6 +21,7 @@ add_executable(csd_tests
   test_stream.cpp
   test_shape_table.cpp
   test_thresholds.cpp
+  test_columns.cpp
   test_drift.cpp
   test_beyond.cpp
   test_report.cpp

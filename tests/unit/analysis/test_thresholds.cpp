@@ -1,5 +1,6 @@
 // The thresholds file (inputs/thresholds.tsv): its parser, the defaults csd takes from it and
 // in.silo's generated blocks.
+#include "csd/columns.h"
 #include "csd/csdfit.h"
 #include "csd/run.h"
 #include "csd/shapes.h"
@@ -106,8 +107,8 @@ TEST(Thresholds, SplicesTheBlockIntoAnInput) {
       {"in.x has no generated thresholds"});
 }
 
-// What `csd shapes --in-silo inputs/in.silo` writes is in.silo itself: both generated blocks
-// are current (else: csd shapes --in-silo inputs/in.silo -o inputs/in.silo).
+// What `csd shapes --in-silo inputs/in.silo` writes is in.silo itself: its three generated
+// blocks are current (else: csd shapes --in-silo inputs/in.silo -o inputs/in.silo).
 TEST(Thresholds, InSilosGeneratedBlocksAreCurrent) {
   const std::string path = std::string(CSD_SOURCE_DIR) + "/inputs/in.silo";
   const std::string in = slurp(path);
@@ -115,9 +116,10 @@ TEST(Thresholds, InSilosGeneratedBlocksAreCurrent) {
   EXPECT_EQ(csd::splice_lammps(in, csd::shapes(), path), in) << "stale shape table";
   EXPECT_EQ(csd::splice_thresholds_lammps(in, csd::thresholds(), path), in)
       << "stale thresholds: rerun csd shapes --in-silo inputs/in.silo -o inputs/in.silo";
+  EXPECT_EQ(csd::splice_series_lammps(in, csd::series_schema(), path), in)
+      << "stale series columns: rerun csd shapes --in-silo inputs/in.silo -o inputs/in.silo";
 }
 
-// csd's silo width is in.silo's default box_w (CMake reads it from the input).
 // csd's silo width is in.silo's paper_box_w, and in.silo's default box_w is that variable.
 TEST(Thresholds, SiloWidthIsInSilosPaperBoxW) {
   std::istringstream in(slurp(std::string(CSD_SOURCE_DIR) + "/inputs/in.silo"));
