@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The scene's shapes are defined once, in inputs/shapes.tsv, and a shape added there appears
 in in.silo, csd and the scene tests. Checks:
-  - in.silo's shape table and thresholds are what `csd shapes --in-silo` generates from
-    inputs/shapes.tsv and inputs/thresholds.tsv (else: edit those, then
+  - in.silo's shape table, thresholds and series columns are what `csd shapes --in-silo`
+    generates from inputs/shapes.tsv, thresholds.tsv and series.tsv (else: edit those, then
     `csd shapes --in-silo inputs/in.silo -o inputs/in.silo`);
   - `csd shapes` lists the names of common.SHAPES (both read the file), in its order;
   - a fixture shapes file with one shape more (disc6: style circle, 6 d) as $SILO_SHAPES:
