@@ -76,7 +76,8 @@ def main():
                 f"{name}: status {done.get('status')} at t = {done.get('time')}")
         header, cols, rows = read_series(os.path.join(d, "scene.series.txt"))
         T, N = COL["time"], COL["count"]
-        c.check(f"shape={sh} W={W} L={L} seed={seed}" in header[0] and cols == series_header(),
+        c.check(f"shape={sh} W={W} L={L} seed={seed}" in header[0]
+                and cols == series_header(obstacle=sh != "none"),
                 f"{name}: series header of this scene, {len(cols)} columns")
         c.check(rows[0][0] == 0 and abs(rows[-1][T] - 6) < 1e-9 and len(rows) == 61
                 and rows[-1][N] > 0 and int(float(done["counted"])) == int(rows[-1][N]),
