@@ -23,6 +23,22 @@ nlohmann::json stats_json(const csd::AvalancheStats &s) {
       {"ks", s.ks}};
 }
 
+nlohmann::json rate_json(const csd::ClogRate &r) {
+  // NaN (no clog: no J, only its bound) is written as null
+  return {{"clogs", r.clogs}, {"cut", r.cut},           {"grains", r.grains},
+          {"J", r.J},         {"J_err", r.J_err},       {"J_upper", r.J_upper},
+          {"mean", r.mean},   {"mean_err", r.mean_err}, {"mean_lower", r.mean_lower}};
+}
+
+// A file's or a scene's JSON: the size statistics where two or more avalanches clogged, and the
+// clogging rate over all grains passed ("rate").
+nlohmann::json scene_json(const std::vector<long> &sizes, const csd::ClogRate &rate, long smin) {
+  nlohmann::json j = sizes.size() >= 2 ? stats_json(csd::avalanche_stats(sizes, smin))
+                                       : nlohmann::json{{"n", sizes.size()}};
+  j["rate"] = rate_json(rate);
+  return j;
+}
+
 std::string stats_row(const csd::AvalancheStats &s) {
   return fmt::format("{} | {:.4g} +- {:.2g} | {:.3g} | {:.4g} +- {:.2g} | {} | {} | {:.4g} +- "
                      "{:.2g} | {:.3f}",
@@ -70,15 +86,16 @@ int cmd_avalanches(const AvalancheOptions &opt) {
   } else if (opt.format == Format::json) {
     nlohmann::json j{{"files", nlohmann::json::array()}, {"scenes", nlohmann::json::array()}};
     for (const auto &f : files) {
-      auto row =
-          stats_json(csd::avalanche_stats(csd::avalanche_sizes(f, opt.keep_first), opt.smin));
+      auto row = scene_json(csd::avalanche_sizes(f, opt.keep_first),
+                            csd::clog_rate({f}, opt.keep_first), opt.smin);
       row.update({{"file", f.path}, {"shape", f.shape}, {"W", f.W}, {"L", f.L}, {"seed", f.seed}});
       j["files"].push_back(row);
     }
     const auto gains = csd::avalanche_gains(scenes);
     std::size_t k = 0;
     for (const auto &s : scenes) {
-      auto row = stats_json(s.stats);
+      auto row = s.has_stats ? stats_json(s.stats) : nlohmann::json{{"n", s.rate.clogs}};
+      row["rate"] = rate_json(s.rate);
       row.update({{"shape", s.shape}, {"W", s.W}, {"L", s.L}, {"files", s.files}});
       const auto &g = gains[k++];
       if (!std::isnan(g.gain)) row.update({{"gain", g.gain}, {"gain_err", g.gain_err}});
@@ -86,6 +103,7 @@ int cmd_avalanches(const AvalancheOptions &opt) {
     }
     out << j.dump(2) << "\n";
   } else {
+    csd::require_stats(scenes, "the text output");
     const std::string head = "| n | <s> | rho1 | J | smin | n_tail | J_tail | KS |";
     auto rule = [](int columns) {
       std::string r = "|";

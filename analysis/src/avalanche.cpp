@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace csd {
@@ -74,13 +75,21 @@ AvalancheFile read_avalanches(const std::string &path) {
       throw ParseError(path, lineno,
                        "data before the '# SiloCSD avalanches' header; is this an avalanches file "
                        "of in.silo -var protocol avalanche?");
+    if (!f.avalanches.empty() && f.avalanches.back().cut)
+      throw ParseError(path, lineno,
+                       "a line after the cut avalanche " +
+                           std::to_string(f.avalanches.back().index) +
+                           ": a cut avalanche (the run's end) is the file's last.");
     std::istringstream ls(line);
     Avalanche a;
-    std::string extra;
-    if (!(ls >> a.index >> a.t_start >> a.t_end >> a.size >> a.pile_height) || (ls >> extra))
+    std::string end, extra;
+    if (!(ls >> a.index >> a.t_start >> a.t_end >> a.size >> a.pile_height) ||
+        (ls >> end && end != "clog" && end != "cut") || (ls >> extra))
       throw ParseError(path, lineno,
-                       "expected five columns (index t_start t_end size pile_height), got '" +
+                       "expected five or six columns (index t_start t_end size pile_height "
+                       "[clog|cut]), got '" +
                            line + "'.");
+    a.cut = end == "cut";
     const long expected = f.avalanches.empty() ? a.index : f.avalanches.back().index + 1;
     if (a.index != expected || a.index < 0)
       throw ParseError(path, lineno,
@@ -101,8 +110,43 @@ AvalancheFile read_avalanches(const std::string &path) {
 std::vector<long> avalanche_sizes(const AvalancheFile &f, bool keep_first) {
   std::vector<long> s;
   for (const auto &a : f.avalanches)
-    if (keep_first || a.index > 0) s.push_back(a.size);
+    if ((keep_first || a.index > 0) && !a.cut) s.push_back(a.size);
   return s;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ClogRate clog_rate(std::size_t clogs, std::size_t cut, double grains) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  ClogRate r;
+  r.clogs = clogs;
+  r.cut = cut;
+  r.grains = grains;
+  if (clogs == 0) {
+    r.J = r.J_err = r.mean = r.mean_err = nan;
+    r.J_upper = grains > 0 ? -std::expm1(std::log(0.05) / grains) : 1.0;
+    r.mean_lower = (1.0 - r.J_upper) / r.J_upper;
+    return r;
+  }
+  const double n = static_cast<double>(clogs);
+  r.J = n / (n + grains);
+  r.J_err = r.J * std::sqrt((1.0 - r.J) / n);
+  r.mean = grains / n;
+  r.mean_err = r.J_err / (r.J * r.J); // <s> = (1 - J) / J
+  r.J_upper = r.mean_lower = nan;
+  return r;
+}
+
+ClogRate clog_rate(const std::vector<AvalancheFile> &files, bool keep_first) {
+  std::size_t clogs = 0, cut = 0;
+  double grains = 0;
+  for (const auto &f : files)
+    for (const auto &a : f.avalanches) {
+      if (!keep_first && a.index == 0) continue;
+      (a.cut ? cut : clogs)++;
+      grains += static_cast<double>(a.size);
+    }
+  return clog_rate(clogs, cut, grains);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -172,21 +216,31 @@ std::vector<AvalancheScene> avalanche_scenes(const std::vector<AvalancheFile> &f
                                              bool keep_first, long smin) {
   std::vector<AvalancheScene> scenes;
   std::vector<std::vector<long>> sizes;
+  std::vector<std::vector<AvalancheFile>> pooled;
   for (const auto &f : files) {
     std::size_t k = 0;
     while (k < scenes.size() &&
            !(scenes[k].shape == f.shape && scenes[k].W == f.W && scenes[k].L == f.L))
       k++;
     if (k == scenes.size()) {
-      scenes.push_back({f.shape, f.W, f.L, 0, {}});
+      AvalancheScene sc;
+      sc.shape = f.shape;
+      sc.W = f.W;
+      sc.L = f.L;
+      scenes.push_back(sc);
       sizes.emplace_back();
+      pooled.emplace_back();
     }
     scenes[k].files++;
+    pooled[k].push_back(f);
     for (long s : avalanche_sizes(f, keep_first))
       sizes[k].push_back(s);
   }
-  for (std::size_t k = 0; k < scenes.size(); k++)
-    scenes[k].stats = avalanche_stats(sizes[k], smin);
+  for (std::size_t k = 0; k < scenes.size(); k++) {
+    scenes[k].has_stats = sizes[k].size() >= 2;
+    if (scenes[k].has_stats) scenes[k].stats = avalanche_stats(sizes[k], smin);
+    scenes[k].rate = clog_rate(pooled[k], keep_first);
+  }
   return scenes;
 }
 

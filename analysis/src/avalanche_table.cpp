@@ -1,6 +1,8 @@
 // Tables of avalanche statistics.
 #include "csd/avalanche_table.h"
 
+#include "csd/errors.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -39,13 +41,25 @@ std::string cell(double v) {
 
 /* ---------------------------------------------------------------------- */
 
+void require_stats(const std::vector<AvalancheScene> &scenes, const std::string &what) {
+  for (const auto &sc : scenes)
+    if (!sc.has_stats)
+      throw AnalysisError(fmt::format(
+          "The scene {} W = {:g} L = {:g} has {} clogged avalanche{} ({} grains passed): too few "
+          "for the size statistics of {}; csd avalanches --json gives its clogging rate.",
+          sc.shape, sc.W, sc.L, sc.rate.clogs, sc.rate.clogs == 1 ? "" : "s", sc.rate.grains,
+          what));
+}
+
+/* ---------------------------------------------------------------------- */
+
 std::vector<AvalancheGain> avalanche_gains(const std::vector<AvalancheScene> &scenes) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<AvalancheGain> gains(scenes.size(), {nan, nan});
   for (std::size_t k = 0; k < scenes.size(); k++) {
-    if (scenes[k].shape == "none") continue;
+    if (scenes[k].shape == "none" || !scenes[k].has_stats) continue;
     for (const auto &ref : scenes) {
-      if (ref.shape != "none" || ref.W != scenes[k].W) continue;
+      if (ref.shape != "none" || ref.W != scenes[k].W || !ref.has_stats) continue;
       const AvalancheStats &a = scenes[k].stats, &b = ref.stats;
       const double g = a.mean / b.mean;
       gains[k] = {g, g * std::hypot(a.mean_err / a.mean, b.mean_err / b.mean)};
@@ -57,6 +71,7 @@ std::vector<AvalancheGain> avalanche_gains(const std::vector<AvalancheScene> &sc
 /* ---------------------------------------------------------------------- */
 
 void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
+  require_stats(scenes, "the table");
   os << "shape,W,L,files,n,n_zero,mean,mean_err,sd,rho1,J,J_err,smin,n_tail,J_tail,J_tail_err,ks,"
         "gain,"
         "gain_err\n";
@@ -74,6 +89,7 @@ void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &s
 /* ---------------------------------------------------------------------- */
 
 void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
+  require_stats(scenes, "the table");
   os << "| shape | W (d) | L (d) | runs | avalanches (size 0) | <s> (grains) | J | gain over no "
         "obstacle "
         "| tail fit J_tail (KS) | lag-1 correlation |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -95,6 +111,7 @@ void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScen
 /* ---------------------------------------------------------------------- */
 
 void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
+  require_stats(scenes, "the findings");
   const auto gains = avalanche_gains(scenes);
   std::set<double> widths;
   for (const auto &sc : scenes)

@@ -1,5 +1,6 @@
 #include "csd/plot.h"
 
+#include "csd/avalanche_table.h"
 #include "csd/errors.h"
 #include "csd/replicas.h"
 #include "csd/table.h"
@@ -406,6 +407,7 @@ std::vector<std::string> plot_beverloo(const std::vector<BeverlooPoint> &pts,
 std::vector<std::string> plot_avalanches(const std::vector<AvalancheScene> &scenes,
                                          const std::string &stem, const PlotOptions &opt) {
   if (scenes.empty()) throw AnalysisError("No avalanche scene to plot.");
+  require_stats(scenes, "the figures");
   std::vector<std::string> files;
   const std::string sdat = stem + "_survival.dat";
   std::ostringstream b;

@@ -7,8 +7,11 @@
      interruption, and again stopped at t = 20 (tstop) and resumed: the avalanches file is
      byte-identical (numbering and sizes continue exactly), the sizes add up to the grains
      counted, every avalanche after the first starts at a kick, and `csd avalanches` reads it.
-  3. A silo that does not clog (no obstacle, W = 8, 300 grains, topup 0.8): the grains that
-     left are put back during the avalanche, so it passes more grains than the silo holds.
+     Every line ends with "clog".
+  3. A silo that does not clog (no obstacle, W = 8, 300 grains, topup 0.8, tmax 60): the grains
+     that left are put back during the avalanche, so it passes more grains than the silo holds;
+     the run stops at tmax and records that avalanche as cut (its size the grains counted), and
+     `csd avalanches --keep-first --json` gives no clog in that many grains: the 95 % bound on J.
 Runtime: about 2 min on one core.
 """
 
@@ -69,6 +72,7 @@ def main():
             f"five avalanches numbered 0-4, status {done.get('status')}")
     c.check(sum(int(x[3]) for x in av) == int(done.get("counted", -1)),
             f"their sizes add up to the grains counted ({done.get('counted')})")
+    c.check(all(x[5:] == ["clog"] for x in av), f"every avalanche ended in a clog: {av}")
     ends = [float(x[2]) for x in av]
     starts = [float(x[1]) for x in av]
     c.check(all(s >= e for s, e in zip(starts[1:], ends[:-1])),
@@ -81,10 +85,15 @@ def main():
             "protocol", "avalanche", "-var", "topup", "0.8")
     done = read_kv(os.path.join(wide, "scene.done"))
     wav = rows(os.path.join(wide, "scene.avalanches.txt"))
-    first = int(wav[0][3]) if wav else int(done.get("counted", -1))
-    c.check(r.returncode == 0 and first > 300,
-            f"no clog, topup 0.8: the first avalanche (or the run) passed {first} grains out of a "
-            f"silo of 300 (status {done.get('status')})")
+    counted = int(done.get("counted", -1))
+    c.check(r.returncode == 0 and counted > 300,
+            f"no clog, topup 0.8: the run passed {counted} grains out of a silo of 300 (status "
+            f"{done.get('status')})")
+    c.check(done.get("status") == "maxtime" and len(wav) == 1 and wav[0][0] == "0"
+            and wav[0][5:] == ["cut"] and int(wav[0][3]) == counted
+            and abs(float(wav[0][2]) - 60) < 1e-6,
+            f"the avalanche the run stopped in is recorded as cut at t = 60 with the {counted} "
+            f"grains counted: {wav}")
 
     csd = os.environ.get("SILO_CSD")
     if csd:
@@ -95,6 +104,16 @@ def main():
         except (ValueError, KeyError, IndexError):
             ok = False
         c.check(out.returncode == 0 and ok, f"csd avalanches: <s> of avalanches 1-4 ({out.stderr})")
+        out = run([csd, "avalanches", "--json", "--keep-first", "scene.avalanches.txt"], wide)
+        try:
+            rate = json.loads(out.stdout)["scenes"][0]["rate"]
+            ok = (rate["clogs"] == 0 and rate["cut"] == 1 and rate["grains"] == counted
+                  and abs((1 - rate["J_upper"]) ** counted - 0.05) < 1e-9 and rate["J"] is None)
+        except (ValueError, KeyError, IndexError, TypeError):
+            ok, rate = False, out.stdout[:300]
+        c.check(out.returncode == 0 and ok,
+                f"csd avalanches on the unclogged run: no clog in {counted} grains, J below the "
+                f"95 % bound ({rate}; {out.stderr})")
     c.done()
 
 

@@ -9,9 +9,14 @@
 
 namespace csd {
 
+// AnalysisError naming the first scene without size statistics (fewer than two clogged
+// avalanches) and `what` needs them (the tables, the findings, the figures).
+void require_stats(const std::vector<AvalancheScene> &scenes, const std::string &what);
+
 // The gain of an obstacle: <s> of a scene over <s> of the no-obstacle scene at the same W
 // (dimensionless), with its error from both means' errors (independent runs, delta method).
-// NaN for the no-obstacle scenes themselves and where no such scene is among `scenes`.
+// NaN for the no-obstacle scenes themselves, where no such scene is among `scenes`, and where
+// either scene has no size statistics.
 struct AvalancheGain {
   double gain, gain_err;
 };

@@ -80,6 +80,93 @@ TEST(Avalanche, ReaderTakesTheSceneAndDropsAvalancheZero) {
   EXPECT_EQ(csd::avalanche_sizes(f, true), (std::vector<long>{200, 12, 0}));
 }
 
+// The six-column file: clogged avalanches and the last one cut by the run's end, whose grains
+// count towards the rate but not as a size.
+TEST(Avalanche, CutAvalancheCountsTowardsTheRateOnly) {
+  const auto f = csd::read_avalanches(
+      write("aval_cut.txt", std::string(HEADER) + "0 0 30 200 40 clog\n1 31 40 12 38 clog\n"
+                                                  "2 45 45 0 38 clog\n3 47 90 500 37 cut\n"));
+  ASSERT_EQ(f.avalanches.size(), 4u);
+  EXPECT_FALSE(f.avalanches[2].cut);
+  EXPECT_TRUE(f.avalanches[3].cut);
+  EXPECT_EQ(csd::avalanche_sizes(f), (std::vector<long>{12, 0}));
+  const auto r = csd::clog_rate({f});
+  EXPECT_EQ(r.clogs, 2u);
+  EXPECT_EQ(r.cut, 1u);
+  EXPECT_EQ(r.grains, 512);
+  EXPECT_DOUBLE_EQ(r.J, 2.0 / 514.0);
+  EXPECT_DOUBLE_EQ(r.mean, 256.0);
+  EXPECT_DOUBLE_EQ(r.J_err, r.J * std::sqrt((1 - r.J) / 2));
+  EXPECT_DOUBLE_EQ(r.mean_err, r.J_err / (r.J * r.J));
+  EXPECT_TRUE(std::isnan(r.J_upper));
+  const auto all = csd::clog_rate({f}, true);
+  EXPECT_EQ(all.clogs, 3u);
+  EXPECT_EQ(all.grains, 712);
+  // a scene with fewer than two clogged sizes has its rate, and the tables say why they refuse it
+  const auto scenes = csd::avalanche_scenes({f, f});
+  ASSERT_EQ(scenes.size(), 1u);
+  EXPECT_TRUE(scenes[0].has_stats);
+  EXPECT_EQ(scenes[0].rate.clogs, 4u);
+  EXPECT_DOUBLE_EQ(scenes[0].rate.mean, 256.0);
+  const auto one = csd::read_avalanches(
+      write("aval_one.txt", std::string(HEADER) + "0 0 30 200 40 clog\n1 31 90 700 38 cut\n"));
+  const auto lone = csd::avalanche_scenes({one});
+  EXPECT_FALSE(lone[0].has_stats);
+  EXPECT_EQ(lone[0].rate.clogs, 0u);
+  EXPECT_EQ(lone[0].rate.grains, 700);
+  std::ostringstream os;
+  try {
+    csd::write_avalanches_csv(os, lone);
+    ADD_FAILURE() << "a scene without sizes was tabulated";
+  } catch (const csd::AnalysisError &e) {
+    EXPECT_NE(std::string(e.what()).find("circle W = 4 L = 5.5 has 0 clogged avalanches (700 "
+                                         "grains passed)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// No clog in n grains: the 95 % bound is the J at which that happens with chance 5 %.
+TEST(Avalanche, RateWithoutAClogIsABound) {
+  const auto r = csd::clog_rate(0, 1, 4800);
+  EXPECT_TRUE(std::isnan(r.J) && std::isnan(r.mean));
+  EXPECT_NEAR(std::pow(1 - r.J_upper, 4800), 0.05, 1e-12);
+  EXPECT_NEAR(r.J_upper, 3.0 / 4800, 2e-6); // the rule of three
+  EXPECT_DOUBLE_EQ(r.mean_lower, (1 - r.J_upper) / r.J_upper);
+  EXPECT_EQ(csd::clog_rate(0, 0, 0).J_upper, 1.0);
+}
+
+// Runs with a budget of grains, each cut where the budget ends (most end within an avalanche):
+// the censored rate's error covers the true J in about 68 % of 400 budgets (63-73 %, 2.2
+// binomial sd), and J averages to the true J within 3 % (one budget's J scatters by about 18 %,
+// so 3 sd of the mean of 400 is 2.7 %). <s> = grains / clogs, its inverse, runs high by about
+// 1/clogs (measured: 4.9 % here): with few clogs quote J.
+TEST(Avalanche, CensoredRateCoversTheTrueJ) {
+  const double J = 0.01;
+  std::mt19937_64 rng(777);
+  std::geometric_distribution<long> draw(J);
+  int covered = 0;
+  double mean = 0; // of the estimated J
+  const int sets = 400;
+  const long budget = 3000; // about 30 clogs each
+  for (int k = 0; k < sets; k++) {
+    std::size_t clogs = 0;
+    long passed = 0;
+    for (;;) {
+      const long s = draw(rng);
+      if (passed + s >= budget) break; // the budget ends during this avalanche: cut
+      passed += s;
+      clogs++;
+    }
+    const auto r = csd::clog_rate(clogs, 1, static_cast<double>(budget));
+    if (std::abs(r.J - J) < r.J_err) covered++;
+    mean += r.J / sets;
+  }
+  EXPECT_GT(covered, 0.63 * sets);
+  EXPECT_LT(covered, 0.73 * sets);
+  EXPECT_NEAR(mean / J, 1.0, 0.03);
+}
+
 TEST(Avalanche, ReaderRefusesBadFilesWithTheLine) {
   const struct {
     const char *name, *text, *message;
@@ -87,7 +174,10 @@ TEST(Avalanche, ReaderRefusesBadFilesWithTheLine) {
       {"aval_noheader.txt", "0 0 30 200 40\n", "before the '# SiloCSD avalanches' header"},
       {"aval_order.txt", "0 0 30 200 40\n2 31 40 12 38\n", "avalanche index 2 out of order"},
       {"aval_negative.txt", "0 0 30 -4 40\n", "a negative avalanche size"},
-      {"aval_columns.txt", "0 0 30 200\n", "expected five columns"},
+      {"aval_columns.txt", "0 0 30 200\n", "expected five or six columns"},
+      {"aval_end.txt", "0 0 30 200 40 stop\n", "[clog|cut]"},
+      {"aval_aftercut.txt", "0 0 30 200 40 cut\n1 31 40 12 38 clog\n",
+       "a line after the cut avalanche 0"},
       {"aval_time.txt", "0 30 20 200 40\n", "t_end must be a finite time not before t_start"},
   };
   for (const auto &b : bad) {
@@ -98,8 +188,9 @@ TEST(Avalanche, ReaderRefusesBadFilesWithTheLine) {
       ADD_FAILURE() << b.name << " was accepted";
     } catch (const csd::ParseError &e) {
       EXPECT_NE(std::string(e.what()).find(b.message), std::string::npos) << e.what();
-      EXPECT_EQ(e.line(), needs_header ? (std::string(b.name) == "aval_order.txt" ? 4u : 3u) : 1u)
-          << b.name;
+      const bool second =
+          std::string(b.name) == "aval_order.txt" || std::string(b.name) == "aval_aftercut.txt";
+      EXPECT_EQ(e.line(), needs_header ? (second ? 4u : 3u) : 1u) << b.name;
     }
   }
   EXPECT_THROW(csd::avalanche_stats({5}), csd::AnalysisError);
@@ -121,7 +212,7 @@ std::vector<std::string> cells(const std::string &line) {
 
 TEST(Avalanche, GainIsTheRatioToTheNoObstacleSceneOfTheSameWidth) {
   auto scene = [](const char *shape, double W, double L, std::vector<long> sizes) {
-    return csd::AvalancheScene{shape, W, L, 1, csd::avalanche_stats(sizes)};
+    return csd::AvalancheScene{shape, W, L, 1, csd::avalanche_stats(sizes), true, {}};
   };
   // <s> = 300 with the obstacle, 100 without at the same W: gain 3
   const std::vector<csd::AvalancheScene> scenes = {scene("circle", 4, 4.7, {180, 300, 420, 300}),
@@ -160,7 +251,7 @@ TEST(Avalanche, GainIsTheRatioToTheNoObstacleSceneOfTheSameWidth) {
 
 TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate) {
   auto scene = [](const char *shape, double L, std::vector<long> sizes) {
-    return csd::AvalancheScene{shape, 4, L, 1, csd::avalanche_stats(sizes)};
+    return csd::AvalancheScene{shape, 4, L, 1, csd::avalanche_stats(sizes), true, {}};
   };
   const std::vector<csd::AvalancheScene> peaked = {
       scene("none", 0, {90, 110}),      scene("circle", 1.6, {1, 3}),
