@@ -45,7 +45,7 @@ const std::vector<Variant> &variants() {
       {"thick4", "default", {"4 d thick", "1 d thick"}},
       {"ellcentres", "default", {"centres 4.62 d", "envelope 4.62 d"}},
       {"seeds", "default", {"other seeds", "the grid's seed"}},
-      {"pair2d", "default", {"2d kernel, in.silo now", "stock kernel, earlier"}}};
+      {"earlier", "default", {}}};
   return v;
 }
 

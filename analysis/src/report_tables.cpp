@@ -422,7 +422,11 @@ VariantComparison compare_variant(const std::vector<RunRow> &variant,
     const double pull = std::fabs(v.Q - d.Q) / std::hypot(v.Q_err, d.Q_err);
     c.rel_min = first ? rel : std::min(c.rel_min, rel);
     c.rel_max = first ? rel : std::max(c.rel_max, rel);
-    c.pull_max = first ? pull : std::max(c.pull_max, pull);
+    if (first || pull > c.pull_max) {
+      c.pull_max = pull;
+      c.pull_max_source = d.source;
+    }
+    c.within3 += pull <= 3;
     first = false;
   }
   std::sort(c.same_L.begin(), c.same_L.end());
@@ -430,16 +434,19 @@ VariantComparison compare_variant(const std::vector<RunRow> &variant,
 }
 
 /* ---------------------------------------------------------------------- */
-// "L = a, b and c d, whose windows end by t = T".
+// "N runs (L = a, b and c d), whose windows end by t = T".
 std::string same_runs_text(const VariantComparison &c) {
   if (c.same_L.empty()) return "no run";
+  std::vector<double> heights = c.same_L;
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
   std::string list;
-  for (std::size_t i = 0; i < c.same_L.size(); ++i)
-    list += (i == 0                     ? ""
-             : i + 1 == c.same_L.size() ? " and "
-                                        : ", ") +
-            fmt::format("{:g}", c.same_L[i]);
-  return fmt::format("L = {} d, whose windows end by t = {:g}", list, c.same_tmax);
+  for (std::size_t i = 0; i < heights.size(); ++i)
+    list += (i == 0                      ? ""
+             : i + 1 == heights.size() ? " and "
+                                       : ", ") +
+            fmt::format("{:g}", heights[i]);
+  return fmt::format("{} run{} (L = {} d), whose windows end by t = {:g}", c.same_L.size(),
+                     c.same_L.size() == 1 ? "" : "s", list, c.same_tmax);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -449,9 +456,9 @@ std::string q_shift_text(const VariantComparison &c) {
   const std::string where = c.lower == c.steady ? fmt::format("lower in all {}", c.steady)
                             : c.lower == 0      ? fmt::format("higher in all {}", c.steady)
                                            : fmt::format("lower in {} of {}", c.lower, c.steady);
-  return fmt::format("Q is {} scenes where neither run clogged (by {:.1f}-{:.1f} %, each within "
-                     "{:.1f} combined errors)",
-                     where, c.rel_min, c.rel_max, c.pull_max);
+  return fmt::format("Q is {} scenes where neither run clogged (by {:.1f}-{:.1f} %; {} within 3 "
+                     "combined errors, the furthest {} at {:.1f})",
+                     where, c.rel_min, c.rel_max, c.within3, c.pull_max_source, c.pull_max);
 }
 
 /* ---------------------------------------------------------------------- */

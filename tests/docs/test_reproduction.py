@@ -4,6 +4,7 @@ merges new runs into the committed tables (python3 standard library; needs csd a
   SILO_CSD=path/to/csd python3 tests/docs/test_reproduction.py
 """
 
+import glob
 import os
 import shutil
 import subprocess
@@ -115,12 +116,13 @@ def test_new_shape_in_report(tmp):
     with open(shapes, "w") as f:
         f.write(read(os.path.join(REPO, "inputs", "shapes.tsv")) +
                 "disc6\tcircle\t6\t6\tno\tDisc ($6d$)\t-\t-\t-\t-\t-\n")
-    runs_csv = os.path.join(docs, "results", "runs.csv")
-    lines = read(runs_csv).splitlines()
-    # the square's runs again as disc6's: the same numbers under the new name
-    disc = [l.replace("square", "disc6") for l in lines[1:] if l.split(",")[1] == "square"]
-    with open(runs_csv, "w") as f:
-        f.write("\n".join(lines + disc) + "\n")
+    # the square's runs again as disc6's, in runs.csv and every variant's table: the same
+    # numbers under the new name
+    for runs_csv in glob.glob(os.path.join(docs, "results", "runs*.csv")):
+        lines = read(runs_csv).splitlines()
+        disc = [l.replace("square", "disc6") for l in lines[1:] if l.split(",")[1] == "square"]
+        with open(runs_csv, "w") as f:
+            f.write("\n".join(lines + disc) + "\n")
     env = dict(os.environ, SILO_SHAPES=shapes)
     r = subprocess.run(["bash", os.path.join(docs, "reproduction", "make.sh"), CSD],
                        capture_output=True, text=True, env=env)

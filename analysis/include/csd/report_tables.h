@@ -91,11 +91,14 @@ struct VariantComparison {
   std::size_t lower = 0;           // of those, with the variant's Q below the default's
   double rel_min = 0, rel_max = 0; // |Q_variant / Q_default - 1| over them, per cent
   double pull_max = 0;             // the largest |Q_variant - Q_default| / hypot of their errors
+  std::string pull_max_source;     // the default run of that pair
+  std::size_t within3 = 0;         // pairs whose Q pull is at most 3
 };
 VariantComparison compare_variant(const std::vector<RunRow> &variant,
                                   const std::vector<RunRow> &defaults);
-// Its words: "L = 1.6 and 3.2 d, whose windows end by t = 6.3" (or "no run") and "Q is lower in
-// all 8 scenes where neither run clogged (by 0.3-3.6 %, each within 1.7 combined errors)".
+// Its words: "3 runs (L = 1.6 and 3.2 d), whose windows end by t = 6.3" (or "no run") and "Q is lower in
+// all 8 scenes where neither run clogged (by 0.3-3.6 %; 8 within 3 combined errors, the furthest
+// circle_W6_L7.9_s15 at 1.7)".
 std::string same_runs_text(const VariantComparison &c);
 std::string q_shift_text(const VariantComparison &c);
 

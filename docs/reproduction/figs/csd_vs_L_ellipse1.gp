@@ -5,13 +5,13 @@ set grid
 set key outside right
 set xlabel 'L'
 set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
-set title 'ellipse1: L and W model, chi2/ndof 2.08'
-plot 'csd_vs_L_ellipse1.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2086004541+(0.005916174951)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse1.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2345609174+(0.005916174951)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse1.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2709671982+(0.005916174951)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
+set title 'ellipse1: L and W model, chi2/ndof 0.55'
+plot 'csd_vs_L_ellipse1.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2113517701+(0.008518080939)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse1.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2288849447+(0.008518080939)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse1.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2533284517+(0.008518080939)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
 set terminal svg size 800,600 enhanced
 set output 'csd_vs_L_ellipse1.svg'
 set grid
 set key outside right
 set xlabel 'L'
 set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
-set title 'ellipse1: L and W model, chi2/ndof 2.08'
-plot 'csd_vs_L_ellipse1.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2086004541+(0.005916174951)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse1.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2345609174+(0.005916174951)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse1.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2709671982+(0.005916174951)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
+set title 'ellipse1: L and W model, chi2/ndof 0.55'
+plot 'csd_vs_L_ellipse1.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2113517701+(0.008518080939)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse1.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2288849447+(0.008518080939)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse1.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2533284517+(0.008518080939)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'

@@ -5,13 +5,13 @@ set grid
 set key outside right
 set xlabel 'L'
 set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
-set title 'ellipse2: L trend model, chi2/ndof 1.39'
-plot 'csd_vs_L_ellipse2.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2628954472+(0.004285314459)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse2.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2628954472+(0.004285314459)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse2.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2628954472+(0.004285314459)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
+set title 'ellipse2: L and W model, chi2/ndof 0.348'
+plot 'csd_vs_L_ellipse2.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2456577466+(0.007806071192)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse2.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2483570486+(0.007806071192)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse2.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2946013718+(0.007806071192)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
 set terminal svg size 800,600 enhanced
 set output 'csd_vs_L_ellipse2.svg'
 set grid
 set key outside right
 set xlabel 'L'
 set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
-set title 'ellipse2: L trend model, chi2/ndof 1.39'
-plot 'csd_vs_L_ellipse2.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2628954472+(0.004285314459)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse2.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2628954472+(0.004285314459)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse2.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2628954472+(0.004285314459)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
+set title 'ellipse2: L and W model, chi2/ndof 0.348'
+plot 'csd_vs_L_ellipse2.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.2456577466+(0.007806071192)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_ellipse2.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.2483570486+(0.007806071192)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_ellipse2.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.2946013718+(0.007806071192)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'

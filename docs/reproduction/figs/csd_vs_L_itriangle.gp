@@ -5,13 +5,13 @@ set grid
 set key outside right
 set xlabel 'L'
 set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
-set title 'itriangle: L trend model, chi2/ndof 1.44'
-plot 'csd_vs_L_itriangle.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.3657387326+(0.007056866269)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_itriangle.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.3657387326+(0.007056866269)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_itriangle.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.3657387326+(0.007056866269)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
+set title 'itriangle: L and W model, chi2/ndof 0.929'
+plot 'csd_vs_L_itriangle.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.3437112417+(0.003564665962)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_itriangle.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.3547939658+(0.003564665962)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_itriangle.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.3768380974+(0.003564665962)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
 set terminal svg size 800,600 enhanced
 set output 'csd_vs_L_itriangle.svg'
 set grid
 set key outside right
 set xlabel 'L'
 set ylabel 'per-run C_{SD} = |dF/dt| / (g Q)'
-set title 'itriangle: L trend model, chi2/ndof 1.44'
-plot 'csd_vs_L_itriangle.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.3657387326+(0.007056866269)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_itriangle.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.3657387326+(0.007056866269)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_itriangle.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.3657387326+(0.007056866269)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'
+set title 'itriangle: L and W model, chi2/ndof 0.929'
+plot 'csd_vs_L_itriangle.dat' index 0 u 1:2:3 w yerrorbars lc rgb '#1f77b4' pt 7 t 'W = 4', 0.3437112417+(0.003564665962)*(x-7.9) lc rgb '#1f77b4' t 'model, W = 4', 'csd_vs_L_itriangle.dat' index 1 u 1:2:3 w yerrorbars lc rgb '#ff7f0e' pt 7 t 'W = 6', 0.3547939658+(0.003564665962)*(x-7.9) lc rgb '#ff7f0e' t 'model, W = 6', 'csd_vs_L_itriangle.dat' index 2 u 1:2:3 w yerrorbars lc rgb '#2ca02c' pt 7 t 'W = 10', 0.3768380974+(0.003564665962)*(x-7.9) lc rgb '#2ca02c' t 'model, W = 10'

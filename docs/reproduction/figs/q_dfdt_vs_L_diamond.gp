@@ -6,7 +6,7 @@ set grid
 set xlabel 'L'
 set key outside right
 set ylabel 'Q'
-plot 'q_dfdt_vs_L_diamond.dat' index 0 u 1:2:3 w yerrorbars pt 7 lc 1 t 'W = 6', 6.270911435 dt 3 lc 1 t 'Q_{no}, W = 6'
+plot 'q_dfdt_vs_L_diamond.dat' index 0 u 1:2:3 w yerrorbars pt 7 lc 1 t 'W = 6', 6.136174516 dt 3 lc 1 t 'Q_{no}, W = 6'
 set ylabel '|dF/dt|'
 plot 'q_dfdt_vs_L_diamond.dat' index 0 u 1:4:5 w yerrorbars pt 7 lc 1 t 'W = 6'
 unset multiplot
@@ -17,7 +17,7 @@ set grid
 set xlabel 'L'
 set key outside right
 set ylabel 'Q'
-plot 'q_dfdt_vs_L_diamond.dat' index 0 u 1:2:3 w yerrorbars pt 7 lc 1 t 'W = 6', 6.270911435 dt 3 lc 1 t 'Q_{no}, W = 6'
+plot 'q_dfdt_vs_L_diamond.dat' index 0 u 1:2:3 w yerrorbars pt 7 lc 1 t 'W = 6', 6.136174516 dt 3 lc 1 t 'Q_{no}, W = 6'
 set ylabel '|dF/dt|'
 plot 'q_dfdt_vs_L_diamond.dat' index 0 u 1:4:5 w yerrorbars pt 7 lc 1 t 'W = 6'
 unset multiplot

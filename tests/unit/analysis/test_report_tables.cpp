@@ -184,7 +184,7 @@ TEST(ReportTables, VariantComparison) {
   };
   std::vector<csd::RunRow> base = {seeded(1.6, 11, true, 3.5), seeded(3.2, 12, true, 6.3),
                                    seeded(8, 15, false), seeded(10, 16, false),
-                                   seeded(12, 17, false)};
+                                   seeded(12, 17, false), seeded(1.6, 18, true, 2.5)};
   std::vector<csd::RunRow> variant = base;
   variant[1].dFdt *= 1 + 1e-5; // the same count, the load's last digits differ: the same run
   variant[2].Q *= 0.99;        // Q 18 -> 17.82, errors 0.18 each: pull 0.18 / 0.2546 = 0.71
@@ -192,18 +192,25 @@ TEST(ReportTables, VariantComparison) {
   variant[4].Q *= 1.02;
   variant.push_back(seeded(12, 99, false)); // no default run of that seed
   const auto c = csd::compare_variant(variant, base);
-  EXPECT_EQ(c.same_L, (std::vector<double>{1.6, 3.2}));
+  EXPECT_EQ(c.same_L, (std::vector<double>{1.6, 1.6, 3.2}));
   EXPECT_DOUBLE_EQ(c.same_tmax, 6.3);
   EXPECT_EQ(c.steady, 3u);
   EXPECT_EQ(c.lower, 2u);
   EXPECT_NEAR(c.rel_min, 1, 1e-9);
   EXPECT_NEAR(c.rel_max, 4, 1e-9);
   EXPECT_NEAR(c.pull_max, 0.8 / std::hypot(0.2, 0.2), 1e-9);
-  EXPECT_EQ(csd::same_runs_text(c), "L = 1.6 and 3.2 d, whose windows end by t = 6.3");
+  EXPECT_EQ(csd::same_runs_text(c), "3 runs (L = 1.6 and 3.2 d), whose windows end by t = 6.3");
+  EXPECT_EQ(c.within3, 3u);
+  EXPECT_EQ(c.pull_max_source, base[3].source);
   EXPECT_EQ(csd::q_shift_text(c), "Q is lower in 2 of 3 scenes where neither run clogged (by "
-                                  "1.0-4.0 %, each within 2.8 combined errors)");
+                                  "1.0-4.0 %; 3 within 3 combined errors, the furthest " +
+                                      base[3].source + " at 2.8)");
+  variant[3].Q = base[3].Q * 0.9; // pull 2 / 0.2828 = 7.07: beyond 3
+  EXPECT_EQ(csd::compare_variant(variant, base).within3, 2u);
   variant[4].Q = base[4].Q * 0.98;
   EXPECT_EQ(csd::q_shift_text(csd::compare_variant(variant, base)).substr(0, 20),
             "Q is lower in all 3 ");
   EXPECT_EQ(csd::same_runs_text(csd::compare_variant({variant[2]}, base)), "no run");
+  EXPECT_EQ(csd::same_runs_text(csd::compare_variant({variant[0]}, base)),
+            "1 run (L = 1.6 d), whose windows end by t = 3.5");
 }
