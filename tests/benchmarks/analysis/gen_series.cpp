@@ -8,6 +8,7 @@
 //
 // Usage: csd_gen_series REAL_SERIES OUT ROWS [SEED]
 #include "csd/avetime.h"
+#include "csd/columns.h"
 
 #include <cmath>
 #include <cstdio>
@@ -42,16 +43,20 @@ int main(int argc, char **argv) {
     const std::size_t rows = std::strtoull(argv[3], nullptr, 10);
     const unsigned long seed = argc > 4 ? std::strtoul(argv[4], nullptr, 10) : 1;
     const std::size_t nc = t.columns.size(), nr = t.rows();
-    const std::size_t ct = t.find("v_time", argv[1]), cc = t.find("f_out[1]", argv[1]);
-    const std::size_t cm = t.find_name("f_out[2]");
+    const std::size_t ct = t.find(csd::series_column("time"), argv[1]);
+    const std::size_t cc = t.find(csd::series_column("count"), argv[1]);
+    const std::size_t cm = t.find_name(csd::series_column("mass"));
     if (nr < 2 || rows < 2) throw std::invalid_argument("Need at least 2 rows in and out.");
-    // per-row noise of every f_obs column (force unit; 0 for the others)
+    // per-row noise of every obstacle column but the contact count (force unit; 0 for the others)
     std::vector<double> sigma(nc, 0.0);
     std::vector<bool> integer(nc, false);
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string &name = t.columns[c];
-      integer[c] = name == "f_obs[4]"; // the contact count
-      if (name.rfind("f_obs[", 0) != 0 || integer[c]) continue;
+      integer[c] = name == csd::series_column("contacts");
+      bool obstacle = false; // a column with a stand-in without obstacle
+      for (const auto &col : csd::series_schema().columns)
+        obstacle = obstacle || (col.column == name && !col.none.empty());
+      if (!obstacle || integer[c]) continue;
       double s2 = 0;
       for (std::size_t r = 1; r < nr; ++r)
         s2 += std::pow(t.at(r, c) - t.at(r - 1, c), 2);
