@@ -96,9 +96,9 @@ struct VariantComparison {
 };
 VariantComparison compare_variant(const std::vector<RunRow> &variant,
                                   const std::vector<RunRow> &defaults);
-// Its words: "3 runs (L = 1.6 and 3.2 d), whose windows end by t = 6.3" (or "no run") and "Q is lower in
-// all 8 scenes where neither run clogged (by 0.3-3.6 %; 8 within 3 combined errors, the furthest
-// circle_W6_L7.9_s15 at 1.7)".
+// Its words: "3 runs (L = 1.6 and 3.2 d), whose windows end by t = 6.3" (or "no run") and
+// "Q is lower in all 8 scenes where neither run clogged (by 0.3-3.6 %; 8 within 3 combined
+// errors, the furthest circle_W6_L7.9_s15 at 1.7)".
 std::string same_runs_text(const VariantComparison &c);
 std::string q_shift_text(const VariantComparison &c);
 
