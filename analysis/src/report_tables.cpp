@@ -441,7 +441,7 @@ std::string same_runs_text(const VariantComparison &c) {
   heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
   std::string list;
   for (std::size_t i = 0; i < heights.size(); ++i)
-    list += (i == 0                      ? ""
+    list += (i == 0                    ? ""
              : i + 1 == heights.size() ? " and "
                                        : ", ") +
             fmt::format("{:g}", heights[i]);
