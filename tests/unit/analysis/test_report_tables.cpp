@@ -183,8 +183,8 @@ TEST(ReportTables, VariantComparison) {
     return r;
   };
   std::vector<csd::RunRow> base = {seeded(1.6, 11, true, 3.5), seeded(3.2, 12, true, 6.3),
-                                   seeded(8, 15, false), seeded(10, 16, false),
-                                   seeded(12, 17, false), seeded(1.6, 18, true, 2.5)};
+                                   seeded(8, 15, false),       seeded(10, 16, false),
+                                   seeded(12, 17, false),      seeded(1.6, 18, true, 2.5)};
   std::vector<csd::RunRow> variant = base;
   variant[1].dFdt *= 1 + 1e-5; // the same count, the load's last digits differ: the same run
   variant[2].Q *= 0.99;        // Q 18 -> 17.82, errors 0.18 each: pull 0.18 / 0.2546 = 0.71
