@@ -82,11 +82,23 @@ csd::Renderers avalanches_report(const ReportPaths &p) {
   std::vector<csd::AvalancheFile> files;
   for (const auto &f : paths)
     files.push_back(csd::read_avalanches(f));
-  const auto scenes = csd::avalanche_scenes(files);
+  // the size statistics over the scenes whose runs ended on their count of avalanches (or
+  // jammed), with two clogged avalanches or more (avalanche 0, from the filled silo, left out);
+  // the runs on a budget of time, cut at their end, have the clogging rate only, which every
+  // scene gets over every grain passed (avalanche 0 included: at a rate per grain it is one
+  // more stretch of flow)
+  std::vector<csd::AvalancheScene> scenes;
+  for (auto &sc : csd::avalanche_scenes(files))
+    if (sc.has_stats && sc.rate.cut == 0) scenes.push_back(std::move(sc));
+  const auto rated = csd::avalanche_scenes(files, true);
   {
     std::ofstream csv = open_for_writing(p.results + "/avalanches.csv");
     csd::write_avalanches_csv(csv, scenes);
+    std::ofstream rates = open_for_writing(p.results + "/avalanche-rates.csv");
+    csd::write_rates_csv(rates, rated);
   }
+  std::ostringstream rates;
+  csd::write_rates_markdown(rates, rated);
   std::vector<std::string> stems;
   for (const auto &f : csd::plot_avalanches(scenes, "avalanches", p.plot))
     if (std::filesystem::path(f).extension() == ".png")
@@ -100,6 +112,7 @@ csd::Renderers avalanches_report(const ReportPaths &p) {
   table << "\n";
   csd::write_avalanches_summary(table, scenes);
   return {{"TABLE", [t = table.str()](const std::string &) { return t; }},
+          {"RATES", [t = rates.str()](const std::string &) { return t; }},
           {"PROTOCOL", [f = paths.front()](const std::string &) { return protocol_line(f); }},
           {"SCENES", [d = dir](const std::string &) { return scenes_table(d + "/scenes.tsv"); }},
           {"FIGS", [figs](const std::string &) { return figs; }}};

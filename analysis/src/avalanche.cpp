@@ -143,7 +143,8 @@ ClogRate clog_rate(const std::vector<AvalancheFile> &files, bool keep_first) {
   for (const auto &f : files)
     for (const auto &a : f.avalanches) {
       if (!keep_first && a.index == 0) continue;
-      (a.cut ? cut : clogs)++;
+      if (a.cut) ++cut;
+      if (!a.cut && a.size > 0) ++clogs; // size 0: the kick left the arch standing, no new clog
       grains += static_cast<double>(a.size);
     }
   return clog_rate(clogs, cut, grains);

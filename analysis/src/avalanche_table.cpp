@@ -110,6 +110,67 @@ void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScen
 
 /* ---------------------------------------------------------------------- */
 
+std::vector<RateGain> rate_gains(const std::vector<AvalancheScene> &scenes) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<RateGain> gains(scenes.size(), {nan, nan, nan});
+  for (std::size_t k = 0; k < scenes.size(); k++) {
+    if (scenes[k].shape == "none") continue;
+    for (const auto &ref : scenes) {
+      if (ref.shape != "none" || ref.W != scenes[k].W || ref.rate.clogs == 0) continue;
+      const ClogRate &a = scenes[k].rate, &b = ref.rate;
+      if (a.clogs == 0) {
+        gains[k].gain_lower = b.J / a.J_upper;
+        continue;
+      }
+      const double g = b.J / a.J;
+      gains[k].gain = g;
+      gains[k].gain_err = g * std::hypot(a.J_err / a.J, b.J_err / b.J);
+    }
+  }
+  return gains;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void write_rates_csv(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
+  os << "shape,W,L,files,clogs,cut,grains,J,J_err,J_upper,mean,mean_err,mean_lower,gain,gain_err,"
+        "gain_lower\n";
+  const auto gains = rate_gains(scenes);
+  for (std::size_t k = 0; k < scenes.size(); k++) {
+    const auto &sc = scenes[k];
+    const auto &r = sc.rate;
+    os << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sc.shape, sc.W, sc.L,
+                      sc.files, r.clogs, r.cut, r.grains, cell(r.J), cell(r.J_err), cell(r.J_upper),
+                      cell(r.mean), cell(r.mean_err), cell(r.mean_lower), cell(gains[k].gain),
+                      cell(gains[k].gain_err), cell(gains[k].gain_lower));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void write_rates_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
+  os << "| shape | W (d) | L (d) | runs | clogs (cut) | grains passed | J (per grain) | <s> = "
+        "grains / clogs | gain over no obstacle |\n|---|---|---|---|---|---|---|---|---|\n";
+  const auto gains = rate_gains(scenes);
+  for (std::size_t k = 0; k < scenes.size(); k++) {
+    const auto &sc = scenes[k];
+    const auto &r = sc.rate;
+    const bool clog = r.clogs > 0;
+    const std::string gain = sc.shape == "none"           ? "1 (reference)"
+                             : !std::isnan(gains[k].gain) ? pm(gains[k].gain, gains[k].gain_err)
+                             : !std::isnan(gains[k].gain_lower)
+                                 ? fmt::format("> {:.2g}", gains[k].gain_lower)
+                                 : "-";
+    os << fmt::format(
+        "| {} | {:g} | {} | {} | {} ({}) | {:g} | {} | {} | {} |\n", sc.shape, sc.W,
+        sc.shape == "none" ? "-" : fmt::format("{:g}", sc.L), sc.files, r.clogs, r.cut, r.grains,
+        clog ? fmt::format("{:.2g} ± {:.1g}", r.J, r.J_err) : fmt::format("< {:.2g}", r.J_upper),
+        clog ? pm(r.mean, r.mean_err) : fmt::format("> {:.0f}", r.mean_lower), gain);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
 void write_avalanches_summary(std::ostream &os, const std::vector<AvalancheScene> &scenes) {
   require_stats(scenes, "the findings");
   const auto gains = avalanche_gains(scenes);

@@ -2,8 +2,8 @@
 # Copies the avalanche files of a clog-and-unclog sweep into the committed results:
 #   bash docs/avalanches/collect.sh RUNS
 # RUNS/<scene>/scene.avalanches.txt -> docs/results/avalanches/<scene>.avalanches.txt, and the
-# scene's status and wall time (scene.done, scene.wall) into docs/results/avalanches/scenes.tsv
-# (a run with fewer than 3 avalanches is listed there only: no statistics).
+# scene's status and wall time (scene.done, scene.wall) into docs/results/avalanches/scenes.tsv.
+# Every finished run is copied: one with few clogs still gives its clogging rate.
 # Scenes still running are left out; a scene collected again replaces its files.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,9 +18,7 @@ for dir in "$runs"/*/; do
   [[ -e $dir/scene.done && -e $dir/scene.avalanches.txt ]] || continue
   status=$(grep '^status ' "$dir/scene.done" | cut -d' ' -f2)
   n=$(grep -vc '^#' "$dir/scene.avalanches.txt" || true)
-  # statistics need two avalanches after the first (from the filled silo); fewer: listed only
-  rm -f "$out/$scene.avalanches.txt"
-  ((n < 3)) || cp "$dir/scene.avalanches.txt" "$out/$scene.avalanches.txt"
+  cp "$dir/scene.avalanches.txt" "$out/$scene.avalanches.txt"
   wall=$(cut -d' ' -f1 "$dir/scene.wall" 2>/dev/null || echo "")
   grep -v "^$scene"$'\t' "$tsv" > "$tsv.tmp" || true
   printf '%s\t%s\t%s\t%s\n' "$scene" "$status" "$n" "$wall" >> "$tsv.tmp"

@@ -2,8 +2,8 @@
 # docs/avalanches.md and its figures from the committed avalanche files, without LAMMPS:
 #   bash docs/avalanches/make.sh [path/to/csd]
 # `csd report avalanches` reads docs/results/avalanches/*.avalanches.txt and scenes.tsv (from
-# collect.sh) and writes docs/results/avalanches.csv, the figures in docs/avalanches/figs/ and
-# docs/avalanches.md from the prose in report.md.in.
+# collect.sh) and writes docs/results/avalanches.csv and avalanche-rates.csv, the figures in
+# docs/avalanches/figs/ and docs/avalanches.md from the prose in report.md.in.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 csd=${1:-${SILO_CSD:-csd}}

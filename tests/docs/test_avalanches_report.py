@@ -20,7 +20,7 @@ def test_report_regenerates(tmp):
     r = subprocess.run(["bash", os.path.join(docs, "avalanches", "make.sh"), CSD],
                        capture_output=True, text=True)
     check(r.returncode == 0, f"make.sh runs from the committed files ({r.stderr.strip()[-300:]})")
-    for f in ["avalanches.md", "results/avalanches.csv"]:
+    for f in ["avalanches.md", "results/avalanches.csv", "results/avalanche-rates.csv"]:
         check(read(os.path.join(docs, f)) == read(os.path.join(REPO, "docs", f)),
               f"the regenerated docs/{f} is the committed one (rerun docs/avalanches/make.sh)")
     md = read(os.path.join(docs, "avalanches.md"))
@@ -55,9 +55,9 @@ def test_collect(tmp):
                        capture_output=True, text=True)
     check(r.returncode == 0, f"collect.sh runs ({r.stderr.strip()[-300:]})")
     got = sorted(os.listdir(out))
-    check(got == ["circle_W3_L3.2_s7.avalanches.txt", "scenes.tsv"],
-          f"it copies the finished run with 4 avalanches, not the one with 1 nor the running one "
-          f"({got})")
+    check(got == ["circle_W3_L3.2_s7.avalanches.txt", "circle_W3_L4.7_s8.avalanches.txt",
+                  "scenes.tsv"],
+          f"it copies both finished runs (4 avalanches and 1), not the running one ({got})")
     tsv = read(os.path.join(out, "scenes.tsv")).splitlines()
     check(tsv == ["scene\tstatus\tavalanches\twall_s", "circle_W3_L3.2_s7\tavalanches\t4\t12.5",
                   "circle_W3_L4.7_s8\tmaxtime\t1\t12.5"],

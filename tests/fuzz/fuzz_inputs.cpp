@@ -19,6 +19,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace csdfuzz {
 
@@ -122,10 +123,16 @@ void avalanches(const std::string &path) {
   const csd::AvalancheFile f = csd::read_avalanches(path);
   for (bool keep_first : {false, true}) {
     const auto scenes = csd::avalanche_scenes({f}, keep_first);
-    for (const auto &sc : scenes)
+    for (const auto &sc : scenes) {
       for (double v : {sc.stats.mean, sc.stats.mean_err, sc.stats.J, sc.stats.J_err,
                        sc.stats.J_tail, sc.stats.J_tail_err, sc.stats.ks})
         if (!std::isfinite(v)) throw std::logic_error("csd avalanches gave a non-finite number");
+      const auto &r = sc.rate; // its J or, without a clog, its bound
+      for (double v : r.clogs > 0 ? std::vector<double>{r.J, r.J_err, r.mean, r.mean_err}
+                                  : std::vector<double>{r.J_upper, r.mean_lower})
+        if (!std::isfinite(v) || v < 0)
+          throw std::logic_error("csd avalanches gave a clogging rate that is not a number >= 0");
+    }
   }
 }
 

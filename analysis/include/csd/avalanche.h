@@ -78,7 +78,9 @@ struct ClogRate {
 ClogRate clog_rate(std::size_t clogs, std::size_t cut, double grains);
 
 // The clogging rate of files pooled (one scene's seeds), avalanche 0 left out unless keep_first
-// as in avalanche_sizes.
+// as in avalanche_sizes. An avalanche of size 0 is no clog of its own: the unclog's kick left the
+// arch standing (at J ~ 1e-3 per grain the geometric law gives size 0 once in a thousand), so
+// the clogs counted are those that ended a flow.
 ClogRate clog_rate(const std::vector<AvalancheFile> &files, bool keep_first = false);
 
 // The avalanches of every seed of one scene (shape, W, L), pooled.

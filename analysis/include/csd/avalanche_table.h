@@ -29,6 +29,25 @@ void write_avalanches_csv(std::ostream &os, const std::vector<AvalancheScene> &s
 // The same as a Markdown table, rounded to the errors' precision.
 void write_avalanches_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes);
 
+// The clogging rate of a scene against the no-obstacle scene at the same W: gain = J(no
+// obstacle) / J, the factor by which the obstacle makes a grain less likely to close the exit
+// (about <s> / <s>(no obstacle)), with its error from both rates' errors; where the scene saw
+// no clog, gain_lower = J(no obstacle) / J_upper bounds it from below and gain is NaN. All NaN
+// for the no-obstacle scenes, without such a scene, or where that scene saw no clog.
+struct RateGain {
+  double gain, gain_err, gain_lower;
+};
+std::vector<RateGain> rate_gains(const std::vector<AvalancheScene> &scenes);
+
+// The scenes' clogging rates (AvalancheScene::rate), one row per scene:
+// shape,W,L,files,clogs,cut,grains,J,J_err,J_upper,mean,mean_err,mean_lower,gain,gain_err,
+// gain_lower, empty cells where NaN, full precision.
+void write_rates_csv(std::ostream &os, const std::vector<AvalancheScene> &scenes);
+
+// The same as a Markdown table: J and <s> with their errors, or the 95 % bounds where no clog
+// came.
+void write_rates_markdown(std::ostream &os, const std::vector<AvalancheScene> &scenes);
+
 // The findings in sentences, a Markdown list per W: the no-obstacle <s>, and per shape over its
 // heights the L of the largest and of the smallest <s> with their gains, and whether the largest
 // lies at an intermediate height (the shape of the curve the literature reports) with its

@@ -90,24 +90,24 @@ TEST(Avalanche, CutAvalancheCountsTowardsTheRateOnly) {
   EXPECT_FALSE(f.avalanches[2].cut);
   EXPECT_TRUE(f.avalanches[3].cut);
   EXPECT_EQ(csd::avalanche_sizes(f), (std::vector<long>{12, 0}));
-  const auto r = csd::clog_rate({f});
-  EXPECT_EQ(r.clogs, 2u);
+  const auto r = csd::clog_rate({f}); // avalanche 2 (size 0) left its arch standing: no clog
+  EXPECT_EQ(r.clogs, 1u);
   EXPECT_EQ(r.cut, 1u);
   EXPECT_EQ(r.grains, 512);
-  EXPECT_DOUBLE_EQ(r.J, 2.0 / 514.0);
-  EXPECT_DOUBLE_EQ(r.mean, 256.0);
-  EXPECT_DOUBLE_EQ(r.J_err, r.J * std::sqrt((1 - r.J) / 2));
+  EXPECT_DOUBLE_EQ(r.J, 1.0 / 513.0);
+  EXPECT_DOUBLE_EQ(r.mean, 512.0);
+  EXPECT_DOUBLE_EQ(r.J_err, r.J * std::sqrt(1 - r.J));
   EXPECT_DOUBLE_EQ(r.mean_err, r.J_err / (r.J * r.J));
   EXPECT_TRUE(std::isnan(r.J_upper));
   const auto all = csd::clog_rate({f}, true);
-  EXPECT_EQ(all.clogs, 3u);
+  EXPECT_EQ(all.clogs, 2u);
   EXPECT_EQ(all.grains, 712);
   // a scene with fewer than two clogged sizes has its rate, and the tables say why they refuse it
   const auto scenes = csd::avalanche_scenes({f, f});
   ASSERT_EQ(scenes.size(), 1u);
   EXPECT_TRUE(scenes[0].has_stats);
-  EXPECT_EQ(scenes[0].rate.clogs, 4u);
-  EXPECT_DOUBLE_EQ(scenes[0].rate.mean, 256.0);
+  EXPECT_EQ(scenes[0].rate.clogs, 2u);
+  EXPECT_DOUBLE_EQ(scenes[0].rate.mean, 512.0);
   const auto one = csd::read_avalanches(
       write("aval_one.txt", std::string(HEADER) + "0 0 30 200 40 clog\n1 31 90 700 38 cut\n"));
   const auto lone = csd::avalanche_scenes({one});
@@ -276,4 +276,43 @@ TEST(Avalanche, SummaryNamesTheHeightOfTheLargestMeanAndWhetherItIsIntermediate)
             std::string::npos)
       << text;
   EXPECT_NE(text.find("no maximum at an intermediate height"), std::string::npos) << text;
+}
+
+// The rate table: J and <s> with errors where clogs came, the bounds where none did, and the
+// gain J(no obstacle) / J at the same W with its error, or its lower bound.
+TEST(Avalanche, RateTableGivesGainsAndBounds) {
+  auto scene = [](const std::string &shape, double L, std::size_t clogs, double grains) {
+    csd::AvalancheScene sc;
+    sc.shape = shape;
+    sc.W = 4;
+    sc.L = L;
+    sc.files = 1;
+    sc.rate = csd::clog_rate(clogs, 1, grains);
+    return sc;
+  };
+  const std::vector<csd::AvalancheScene> scenes = {
+      scene("none", 0, 4, 5000), scene("circle", 6.3, 1, 5000), scene("bar10", 3.2, 0, 3000)};
+  const auto g = csd::rate_gains(scenes);
+  const double J0 = 4.0 / 5004, J1 = 1.0 / 5001;
+  EXPECT_TRUE(std::isnan(g[0].gain) && std::isnan(g[0].gain_lower));
+  EXPECT_DOUBLE_EQ(g[1].gain, J0 / J1);
+  EXPECT_DOUBLE_EQ(g[1].gain_err,
+                   g[1].gain * std::hypot(std::sqrt((1 - J1) / 1), std::sqrt((1 - J0) / 4)));
+  EXPECT_TRUE(std::isnan(g[2].gain));
+  EXPECT_DOUBLE_EQ(g[2].gain_lower, J0 / scenes[2].rate.J_upper);
+  std::ostringstream md;
+  csd::write_rates_markdown(md, scenes);
+  const std::string t = md.str();
+  for (const char *row : {"| none | 4 | - | 1 | 4 (1) | 5000 | 0.0008 ± 0.0004 | 1250 ± 625 | "
+                          "1 (reference) |",
+                          "| circle | 4 | 6.3 | 1 | 1 (1) | 5000 | 0.0002 ± 0.0002 | 5000 ± 5000 | "
+                          "4.0 ± 4.5 |",
+                          "| bar10 | 4 | 3.2 | 1 | 0 (1) | 3000 | < 0.001 | > 1001 | > 0.8 |"})
+    EXPECT_NE(t.find(row), std::string::npos) << row << " in\n" << t;
+  std::ostringstream csv;
+  csd::write_rates_csv(csv, scenes);
+  EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')),
+            "shape,W,L,files,clogs,cut,grains,J,J_err,J_upper,mean,mean_err,mean_lower,gain,"
+            "gain_err,gain_lower");
+  EXPECT_NE(csv.str().find("\nbar10,4,3.2,1,0,1,3000,,,"), std::string::npos) << csv.str();
 }
