@@ -94,7 +94,7 @@ int cmd_avalanches(const AvalancheOptions &opt) {
     const auto gains = csd::avalanche_gains(scenes);
     std::size_t k = 0;
     for (const auto &s : scenes) {
-      auto row = s.has_stats ? stats_json(s.stats) : nlohmann::json{{"n", s.rate.clogs}};
+      auto row = s.has_stats ? stats_json(s.stats) : nlohmann::json{{"n", s.stats.n}};
       row["rate"] = rate_json(s.rate);
       row.update({{"shape", s.shape}, {"W", s.W}, {"L", s.L}, {"files", s.files}});
       const auto &g = gains[k++];

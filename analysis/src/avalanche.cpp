@@ -240,6 +240,7 @@ std::vector<AvalancheScene> avalanche_scenes(const std::vector<AvalancheFile> &f
   for (std::size_t k = 0; k < scenes.size(); k++) {
     scenes[k].has_stats = sizes[k].size() >= 2;
     if (scenes[k].has_stats) scenes[k].stats = avalanche_stats(sizes[k], smin);
+    scenes[k].stats.n = sizes[k].size();
     scenes[k].rate = clog_rate(pooled[k], keep_first);
   }
   return scenes;

@@ -88,7 +88,7 @@ struct AvalancheScene {
   std::string shape;
   double W = 0, L = 0; // d
   std::size_t files = 0;
-  AvalancheStats stats;   // of the clogged avalanches; only if has_stats
+  AvalancheStats stats;   // of the clogged avalanches; only if has_stats (n always)
   bool has_stats = false; // at least two avalanches ended in a clog
   ClogRate rate;          // over every grain that passed, cut avalanches included
 };
