@@ -53,7 +53,8 @@ CLI::App *add_avalanches(CLI::App &app, AvalancheOptions &opt) {
       "avalanches",
       "Avalanche sizes of clog-and-unclog runs (in.silo -var protocol avalanche, "
       "<out>.avalanches.txt): mean size <s> with its error, clogging probability per grain "
-      "J = 1/(<s>+1), geometric (exponential) fit of the tail, survival figure and <s> against L");
+      "J = 1/(<s>+1), geometric (exponential) fit of the tail, survival figure and <s> against L; "
+      "with --json also the clogging rate over every grain passed, runs cut by tmax included");
   c->add_option("files", opt.files, "avalanches files")->required()->check(CLI::ExistingFile);
   c->add_flag("--keep-first", opt.keep_first,
               "also use avalanche 0 (it starts from the filled silo, not from an unclog)");
